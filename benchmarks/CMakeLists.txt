@@ -1,0 +1,4 @@
+# Benchmark programs (Google Benchmark): they measure and print; figures go to
+# docs/benchmarks.md with the command that produced them. Not run by scripts/test.
+include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/comms.cmake OPTIONAL)

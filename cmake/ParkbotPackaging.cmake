@@ -1,0 +1,10 @@
+# CPack: a Debian package of the runtime (executables and libparkbot_core).
+set(CPACK_PACKAGE_NAME parkbot)
+set(CPACK_PACKAGE_VENDOR "Parkbot")
+set(CPACK_PACKAGE_CONTACT "Parkbot developers <parkbot@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)

@@ -1,0 +1,3 @@
+# Sources of comms/gnss, added to parkbot_comms.
+target_sources(parkbot_comms PRIVATE
+)

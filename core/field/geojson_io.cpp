@@ -1,0 +1,196 @@
+// GeoJSON (RFC 7946) fields: reading and writing.
+#include "parkbot/core/error.hpp"
+#include "parkbot/field/field_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace parkbot {
+namespace {
+
+using nlohmann::json;
+
+std::string lineColumn(const std::string& text, std::size_t byte)
+{
+    std::size_t line = 1;
+    std::size_t col = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            col = 1;
+        } else {
+            ++col;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+std::string stringProperty(const json& props, std::initializer_list<const char*> keys)
+{
+    if (!props.is_object())
+        return {};
+    for (const char* k : keys) {
+        auto it = props.find(k);
+        if (it != props.end() && it->is_string())
+            return it->get<std::string>();
+    }
+    return {};
+}
+
+RawRing readRing(const json& ring, const std::string& where)
+{
+    if (!ring.is_array())
+        throw Error(where + ": a ring must be an array of positions");
+    RawRing out;
+    out.where = where;
+    out.mustBeClosed = true;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const json& pos = ring[i];
+        if (!pos.is_array() || pos.size() < 2 || !pos[0].is_number() || !pos[1].is_number())
+            throw Error(where + ": vertex " + std::to_string(i) + " is not a position [x, y]");
+        out.coords.push_back({pos[0].get<double>(), pos[1].get<double>()});
+    }
+    return out;
+}
+
+RawPolygon readPolygon(const json& rings, const std::string& where, const std::string& name)
+{
+    if (!rings.is_array() || rings.empty())
+        throw Error(where + ": a Polygon needs at least one ring");
+    RawPolygon poly;
+    poly.name = name;
+    poly.outer = readRing(rings[0], where + " ring 0");
+    for (std::size_t r = 1; r < rings.size(); ++r)
+        poly.holes.push_back(readRing(rings[r], where + " ring " + std::to_string(r)));
+    return poly;
+}
+
+void readGeometry(const json& geometry, const std::string& where, const std::string& name, const std::string& role,
+                  RawFieldDocument& doc)
+{
+    if (!geometry.is_object())
+        throw Error(where + ": geometry is missing or not an object");
+    const std::string type = geometry.value("type", "");
+    std::vector<RawPolygon> polys;
+    if (type == "Polygon") {
+        polys.push_back(readPolygon(geometry.value("coordinates", json()), where, name));
+    } else if (type == "MultiPolygon") {
+        const json& all = geometry.value("coordinates", json());
+        if (!all.is_array())
+            throw Error(where + ": MultiPolygon coordinates must be an array of polygons");
+        for (std::size_t i = 0; i < all.size(); ++i)
+            polys.push_back(readPolygon(all[i], where + " polygon " + std::to_string(i),
+                                        all.size() > 1 ? name + " " + std::to_string(i + 1) : name));
+    } else if (type == "GeometryCollection") {
+        const json& geoms = geometry.value("geometries", json::array());
+        for (std::size_t i = 0; i < geoms.size(); ++i)
+            readGeometry(geoms[i], where + " geometry " + std::to_string(i), name, role, doc);
+        return;
+    } else {
+        doc.problems.push_back({Severity::Info, "ignored-geometry", where,
+                                "geometry type '" + type + "' is not a polygon: ignored"});
+        return;
+    }
+    for (RawPolygon& p : polys) {
+        if (role == "obstacle")
+            doc.obstacles.push_back(std::move(p));
+        else
+            doc.boundaries.push_back(std::move(p));
+    }
+}
+
+void readFeature(const json& feature, std::size_t index, RawFieldDocument& doc)
+{
+    const json props = feature.value("properties", json::object());
+    const std::string name = stringProperty(props, {"name", "Name", "NAME"});
+    std::string where = "feature " + std::to_string(index);
+    if (!name.empty())
+        where += " ('" + name + "')";
+    std::string role = stringProperty(props, {"role"});
+    if (!role.empty() && role != "boundary" && role != "obstacle")
+        throw Error(where + ": unknown role '" + role + "' (expected \"boundary\" or \"obstacle\")");
+    readGeometry(feature.value("geometry", json()), where, name, role, doc);
+}
+
+} // namespace
+
+RawFieldDocument readGeoJson(const std::string& content)
+{
+    json root;
+    try {
+        root = json::parse(content);
+    } catch (const json::parse_error& e) {
+        std::string msg = e.what();
+        // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..": keep the tail.
+        const auto pos = msg.find("parse error");
+        throw Error("not valid JSON at " + lineColumn(content, e.byte > 0 ? e.byte - 1 : 0) + ": "
+                    + (pos == std::string::npos ? msg : msg.substr(pos)));
+    }
+    if (!root.is_object())
+        throw Error("GeoJSON: the top level must be an object");
+    RawFieldDocument doc;
+    doc.format = "geojson";
+    doc.kind = CoordinateKind::LonLat;
+    doc.name = stringProperty(root.value("properties", json::object()), {"name", "Name"});
+    if (doc.name.empty())
+        doc.name = stringProperty(root, {"name"});
+    const std::string type = root.value("type", "");
+    if (type == "FeatureCollection") {
+        const json& features = root.value("features", json());
+        if (!features.is_array())
+            throw Error("GeoJSON: FeatureCollection without a \"features\" array");
+        for (std::size_t i = 0; i < features.size(); ++i)
+            readFeature(features[i], i, doc);
+    } else if (type == "Feature") {
+        readFeature(root, 0, doc);
+    } else if (type == "Polygon" || type == "MultiPolygon" || type == "GeometryCollection") {
+        readGeometry(root, "geometry", "", "", doc);
+    } else {
+        throw Error("GeoJSON: unsupported top-level type '" + type + "' (FeatureCollection, Feature or Polygon)");
+    }
+    return doc;
+}
+
+namespace {
+
+json ringToJson(const Field& field, const Ring& ring, bool ccw)
+{
+    Ring r = ring;
+    orient(r, ccw);
+    json coords = json::array();
+    auto roundTo = [](double v) { return std::round(v * 1e9) / 1e9; };
+    for (const GeoPoint& g : field.toGeo(r))
+        coords.push_back({roundTo(g.lon_deg), roundTo(g.lat_deg)});
+    coords.push_back(coords.front());
+    return coords;
+}
+
+json feature(const std::string& role, const std::string& name, const std::string& fieldName, json rings)
+{
+    json props = {{"role", role}, {"name", name}};
+    if (role == "obstacle")
+        props["field"] = fieldName;
+    return {{"type", "Feature"},
+            {"properties", props},
+            {"geometry", {{"type", "Polygon"}, {"coordinates", json::array({std::move(rings)})}}}};
+}
+
+} // namespace
+
+std::string writeGeoJson(const std::vector<Field>& fields)
+{
+    json features = json::array();
+    for (const Field& f : fields) {
+        features.push_back(feature("boundary", f.name(), f.name(), ringToJson(f, f.boundary(), true)));
+        for (const Obstacle& o : f.obstacles())
+            features.push_back(feature("obstacle", o.name, f.name(), ringToJson(f, o.ring, true)));
+    }
+    json root = {{"type", "FeatureCollection"}, {"features", features}};
+    if (fields.size() == 1)
+        root["properties"] = {{"name", fields[0].name()}};
+    return root.dump(1) + "\n";
+}
+
+} // namespace parkbot

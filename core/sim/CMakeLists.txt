@@ -1,0 +1,8 @@
+# parkbot_sim: the simulated world and sensors. Static, and never linked into a
+# real robot build (only parkbot-onboard --sim and tests use it).
+add_library(parkbot_sim STATIC
+  sim_clock.cpp
+)
+target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(parkbot_sim PUBLIC parkbot_core)
+parkbot_set_warnings(parkbot_sim)

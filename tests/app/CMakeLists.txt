@@ -1,0 +1,6 @@
+parkbot_add_qt_test(NAME test_cli_field SOURCES test_cli_field.cpp LIBS parkbot_testsupport LABEL integration)
+add_dependencies(test_cli_field parkbot)
+parkbot_add_qt_test(NAME test_records SOURCES test_records.cpp LIBS parkbot_records parkbot_testsupport)
+parkbot_add_qt_test(NAME test_station_ui SOURCES test_station_ui.cpp LIBS parkbot_ui parkbot_testsupport Qt6::Widgets)
+parkbot_add_qt_test(NAME test_link_url SOURCES test_link_url.cpp LIBS parkbot_comms parkbot_testsupport)
+target_compile_definitions(test_station_ui PRIVATE PARKBOT_VERSION_STRING="${PROJECT_VERSION}")

@@ -1,0 +1,137 @@
+// The real `parkbot` executable: field check / convert, help, errors (DESIGN.md §8).
+#include "test_data.hpp"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run runParkbot(const QStringList& args)
+{
+    QProcess p;
+    p.start(parkbot::test::binary(QStringLiteral("parkbot")), args);
+    Run r;
+    if (!p.waitForFinished(30000)) {
+        p.kill();
+        return r;
+    }
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+} // namespace
+
+class TestCliField : public QObject {
+    Q_OBJECT
+private slots:
+    void helpListsEveryCommand();
+    void checkPaperFieldJson();
+    void malformedFieldFailsWithOneLine();
+    void localOriginOption();
+    void usageErrors();
+    void convertThenCheck();
+};
+
+void TestCliField::helpListsEveryCommand()
+{
+    const Run r = runParkbot({QStringLiteral("--help")});
+    QCOMPARE(r.code, 0);
+    for (const char* cmd : {"field", "plan", "trial", "gnss", "rtcm", "ntrip", "mavlink", "trials", "classify",
+                            "evaluate", "dataset", "train"})
+        QVERIFY2(r.out.contains(QByteArray("\n  ") + cmd + ' '), cmd);
+    const Run sub = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--help")});
+    QCOMPARE(sub.code, 0);
+    QVERIFY(sub.out.contains("--local-origin"));
+    QVERIFY(sub.out.contains("--json"));
+}
+
+void TestCliField::checkPaperFieldJson()
+{
+    const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"),
+                           parkbot::test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")),
+                           QStringLiteral("--json")});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(r.out.count('\n'), 1); // exactly one JSON object on one line
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(std::abs(o[QStringLiteral("boundary_area_m2")].toDouble() - 44.79) < 0.01);
+    QVERIFY(o[QStringLiteral("area_m2")].toDouble() < o[QStringLiteral("boundary_area_m2")].toDouble());
+    QCOMPARE(o[QStringLiteral("boundary_vertices")].toInt(), 4);
+    QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 1);
+    QVERIFY(o[QStringLiteral("problems")].isArray());
+    QCOMPARE(o[QStringLiteral("valid")].toBool(), true);
+}
+
+void TestCliField::malformedFieldFailsWithOneLine()
+{
+    const QString strips = parkbot::test::sharedData(QStringLiteral("fields/f2c-strips.geojson"));
+    const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), strips, QStringLiteral("--json")});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.contains("not closed"), r.err.constData());
+    QVERIFY(r.err.contains(strips.toUtf8()));
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(o[QStringLiteral("valid")].toBool(), false);
+    QCOMPARE(o[QStringLiteral("problems")].toArray().size(), 3);
+    QCOMPARE(o[QStringLiteral("problems")].toArray()[0].toObject()[QStringLiteral("code")].toString(),
+             QStringLiteral("ring-not-closed"));
+
+    const Run missing = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("/nonexistent/x.geojson")});
+    QCOMPARE(missing.code, 1);
+    QVERIFY(missing.err.contains("/nonexistent/x.geojson: cannot open"));
+}
+
+void TestCliField::localOriginOption()
+{
+    const QString ring = parkbot::test::sharedData(QStringLiteral("fields/f2c-test_ring.json"));
+    const Run refused = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring});
+    QCOMPARE(refused.code, 1);
+    QVERIFY(refused.err.contains("--local-origin"));
+    const Run ok = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring, QStringLiteral("--local-origin"),
+                            QStringLiteral("52.0,5.0"), QStringLiteral("--json")});
+    QCOMPARE(ok.code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(ok.out).object();
+    QVERIFY(std::abs(o[QStringLiteral("area_m2")].toDouble() - 36.0) < 1e-6);
+    QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 1);
+    const Run bad = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring, QStringLiteral("--local-origin"),
+                             QStringLiteral("95,5")});
+    QCOMPARE(bad.code, 2);
+    QVERIFY(bad.err.contains("'95,5' is not LAT,LON"));
+}
+
+void TestCliField::usageErrors()
+{
+    QCOMPARE(runParkbot({QStringLiteral("frobnicate")}).code, 2);
+    QCOMPARE(runParkbot({QStringLiteral("field"), QStringLiteral("check")}).code, 2);
+    const Run unknownOption = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--nope"), QStringLiteral("x")});
+    QCOMPARE(unknownOption.code, 2);
+    QVERIFY(unknownOption.err.contains("nope"));
+}
+
+void TestCliField::convertThenCheck()
+{
+    QTemporaryDir dir;
+    const QString kml = dir.filePath(QStringLiteral("park.kml"));
+    const Run c = runParkbot({QStringLiteral("field"), QStringLiteral("convert"),
+                           parkbot::test::sharedData(QStringLiteral("fields/demo-park.geojson")), kml});
+    QCOMPARE(c.code, 0);
+    const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), kml, QStringLiteral("--json")});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 4);
+    QVERIFY(std::abs(o[QStringLiteral("area_m2")].toDouble() - 4166.78) < 0.01);
+}
+
+QTEST_GUILESS_MAIN(TestCliField)
+#include "test_cli_field.moc"

@@ -1,0 +1,1 @@
+# Tests of gnss (see tests/CMakeLists.txt).

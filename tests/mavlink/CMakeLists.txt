@@ -1,0 +1,1 @@
+# Tests of mavlink (see tests/CMakeLists.txt).

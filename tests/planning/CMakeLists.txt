@@ -1,0 +1,1 @@
+# Tests of planning (see tests/CMakeLists.txt).
