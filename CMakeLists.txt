@@ -46,6 +46,11 @@ add_subdirectory(app/onboard)
 add_subdirectory(app/station)
 
 if(PARKBOT_BUILD_TESTS)
+  # The tests read real data; say where it is missing now rather than in every test later.
+  if(NOT EXISTS "${PARKBOT_SHARED_DATA}/fields")
+    message(FATAL_ERROR "Shared test data not found at ${PARKBOT_SHARED_DATA} (expected fields/, gnss/, "
+                        "images/). Pass -DPARKBOT_SHARED_DATA=/path/to/shared/data or -DPARKBOT_BUILD_TESTS=OFF.")
+  endif()
   enable_testing()
   include(ParkbotTesting)
   add_subdirectory(tests)

@@ -17,6 +17,7 @@ add_library(parkbot_core SHARED
   field/gml_reader.cpp
   field/openmower_io.cpp
   field/field_file.cpp
+  field/json_support.cpp
 )
 add_library(Parkbot::core ALIAS parkbot_core)
 

@@ -42,5 +42,6 @@ function(parkbot_add_fuzzer)
 endfunction()
 
 # Each area registers its targets (no GLOB).
+include(${CMAKE_CURRENT_SOURCE_DIR}/field.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gnss.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink.cmake OPTIONAL)

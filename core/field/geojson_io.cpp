@@ -2,7 +2,7 @@
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
 
-#include <nlohmann/json.hpp>
+#include "json_support.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -11,33 +11,10 @@ namespace parkbot {
 namespace {
 
 using nlohmann::json;
-
-std::string lineColumn(const std::string& text, std::size_t byte)
-{
-    std::size_t line = 1;
-    std::size_t col = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            col = 1;
-        } else {
-            ++col;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
-}
-
-std::string stringProperty(const json& props, std::initializer_list<const char*> keys)
-{
-    if (!props.is_object())
-        return {};
-    for (const char* k : keys) {
-        auto it = props.find(k);
-        if (it != props.end() && it->is_string())
-            return it->get<std::string>();
-    }
-    return {};
-}
+using detail::anyMember;
+using detail::objectMember;
+using detail::parseJson;
+using detail::stringProperty;
 
 RawRing readRing(const json& ring, const std::string& where)
 {
@@ -72,19 +49,21 @@ void readGeometry(const json& geometry, const std::string& where, const std::str
 {
     if (!geometry.is_object())
         throw Error(where + ": geometry is missing or not an object");
-    const std::string type = geometry.value("type", "");
+    const std::string type = stringProperty(geometry, {"type"});
     std::vector<RawPolygon> polys;
     if (type == "Polygon") {
-        polys.push_back(readPolygon(geometry.value("coordinates", json()), where, name));
+        polys.push_back(readPolygon(anyMember(geometry, "coordinates"), where, name));
     } else if (type == "MultiPolygon") {
-        const json& all = geometry.value("coordinates", json());
+        const json& all = anyMember(geometry, "coordinates");
         if (!all.is_array())
             throw Error(where + ": MultiPolygon coordinates must be an array of polygons");
         for (std::size_t i = 0; i < all.size(); ++i)
             polys.push_back(readPolygon(all[i], where + " polygon " + std::to_string(i),
                                         all.size() > 1 ? name + " " + std::to_string(i + 1) : name));
     } else if (type == "GeometryCollection") {
-        const json& geoms = geometry.value("geometries", json::array());
+        const json& geoms = anyMember(geometry, "geometries");
+        if (!geoms.is_array())
+            throw Error(where + ": GeometryCollection without a \"geometries\" array");
         for (std::size_t i = 0; i < geoms.size(); ++i)
             readGeometry(geoms[i], where + " geometry " + std::to_string(i), name, role, doc);
         return;
@@ -103,7 +82,9 @@ void readGeometry(const json& geometry, const std::string& where, const std::str
 
 void readFeature(const json& feature, std::size_t index, RawFieldDocument& doc)
 {
-    const json props = feature.value("properties", json::object());
+    if (!feature.is_object())
+        throw Error("feature " + std::to_string(index) + ": not a JSON object");
+    const json& props = objectMember(feature, "properties");
     const std::string name = stringProperty(props, {"name", "Name", "NAME"});
     std::string where = "feature " + std::to_string(index);
     if (!name.empty())
@@ -111,34 +92,25 @@ void readFeature(const json& feature, std::size_t index, RawFieldDocument& doc)
     std::string role = stringProperty(props, {"role"});
     if (!role.empty() && role != "boundary" && role != "obstacle")
         throw Error(where + ": unknown role '" + role + "' (expected \"boundary\" or \"obstacle\")");
-    readGeometry(feature.value("geometry", json()), where, name, role, doc);
+    readGeometry(anyMember(feature, "geometry"), where, name, role, doc);
 }
 
 } // namespace
 
 RawFieldDocument readGeoJson(const std::string& content)
 {
-    json root;
-    try {
-        root = json::parse(content);
-    } catch (const json::parse_error& e) {
-        std::string msg = e.what();
-        // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..": keep the tail.
-        const auto pos = msg.find("parse error");
-        throw Error("not valid JSON at " + lineColumn(content, e.byte > 0 ? e.byte - 1 : 0) + ": "
-                    + (pos == std::string::npos ? msg : msg.substr(pos)));
-    }
+    const json root = parseJson(content);
     if (!root.is_object())
         throw Error("GeoJSON: the top level must be an object");
     RawFieldDocument doc;
     doc.format = "geojson";
     doc.kind = CoordinateKind::LonLat;
-    doc.name = stringProperty(root.value("properties", json::object()), {"name", "Name"});
+    doc.name = stringProperty(objectMember(root, "properties"), {"name", "Name"});
     if (doc.name.empty())
         doc.name = stringProperty(root, {"name"});
-    const std::string type = root.value("type", "");
+    const std::string type = stringProperty(root, {"type"});
     if (type == "FeatureCollection") {
-        const json& features = root.value("features", json());
+        const json& features = anyMember(root, "features");
         if (!features.is_array())
             throw Error("GeoJSON: FeatureCollection without a \"features\" array");
         for (std::size_t i = 0; i < features.size(); ++i)

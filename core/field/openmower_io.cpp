@@ -4,7 +4,7 @@
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
 
-#include <nlohmann/json.hpp>
+#include "json_support.hpp"
 
 namespace parkbot {
 
@@ -12,30 +12,27 @@ using nlohmann::json;
 
 RawFieldDocument readOpenMower(const std::string& content)
 {
-    json root;
-    try {
-        root = json::parse(content);
-    } catch (const json::parse_error& e) {
-        throw Error(std::string("not valid JSON: ") + e.what());
-    }
-    if (!root.is_object() || !root.contains("areas") || !root["areas"].is_array())
+    const json root = detail::parseJson(content);
+    const json& areas = detail::anyMember(root, "areas");
+    if (!areas.is_array())
         throw Error("OpenMower map: expected an object with an \"areas\" array");
     RawFieldDocument doc;
     doc.format = "openmower";
     doc.kind = CoordinateKind::LocalMetres;
     if (root.contains("datum")) {
         const json& d = root["datum"];
-        if (!d.is_object() || !d.contains("lat") || !d.contains("lon") || !d["lat"].is_number() || !d["lon"].is_number())
+        GeoPoint datum;
+        if (!detail::numberMember(d, "lat", datum.lat_deg) || !detail::numberMember(d, "lon", datum.lon_deg))
             throw Error("OpenMower map: \"datum\" must be {\"lat\": degrees, \"lon\": degrees}");
-        doc.datum = GeoPoint{d["lat"].get<double>(), d["lon"].get<double>(), d.value("height_m", 0.0)};
+        detail::numberMember(d, "height_m", datum.height_m);
+        doc.datum = datum;
     }
     std::size_t navAreas = 0;
-    const json& areas = root["areas"];
     for (std::size_t i = 0; i < areas.size(); ++i) {
         const json& a = areas[i];
-        const json props = a.value("properties", json::object());
-        const std::string type = props.value("type", "");
-        const std::string name = props.value("name", "");
+        const json& props = detail::objectMember(a, "properties");
+        const std::string type = detail::stringProperty(props, {"type"});
+        const std::string name = detail::stringProperty(props, {"name"});
         const std::string where = "area " + std::to_string(i) + " (" + (name.empty() ? "" : "'" + name + "', ") + type + ")";
         if (type == "nav") {
             ++navAreas;
@@ -43,7 +40,7 @@ RawFieldDocument readOpenMower(const std::string& content)
         }
         if (type != "mow" && type != "obstacle")
             throw Error(where + ": unknown area type '" + type + "' (mow, nav or obstacle)");
-        const json& outline = a.value("outline", json());
+        const json& outline = detail::anyMember(a, "outline");
         if (!outline.is_array())
             throw Error(where + ": \"outline\" must be an array of {x, y}");
         RawPolygon poly;
@@ -52,9 +49,10 @@ RawFieldDocument readOpenMower(const std::string& content)
         poly.outer.mustBeClosed = false; // outlines are implicitly closed
         for (std::size_t k = 0; k < outline.size(); ++k) {
             const json& p = outline[k];
-            if (!p.is_object() || !p.contains("x") || !p.contains("y") || !p["x"].is_number() || !p["y"].is_number())
+            double x = 0, y = 0;
+            if (!detail::numberMember(p, "x", x) || !detail::numberMember(p, "y", y))
                 throw Error(where + ": outline point " + std::to_string(k) + " is not {\"x\": m, \"y\": m}");
-            poly.outer.coords.push_back({p["x"].get<double>(), p["y"].get<double>()});
+            poly.outer.coords.push_back({x, y});
         }
         (type == "mow" ? doc.boundaries : doc.obstacles).push_back(std::move(poly));
     }

@@ -94,6 +94,7 @@ private slots:
     void roundTrips();
     void syntaxErrorsSayWhere();
     void missingAndEmptyFiles();
+    void regressionJsonLibraryErrorsBecomeErrors();
 };
 
 void TestFieldFiles::everySharedFieldLoadsOrIsRefused_data()
@@ -276,6 +277,35 @@ void TestFieldFiles::missingAndEmptyFiles()
     QVERIFY(empty.open(QIODevice::WriteOnly));
     empty.close();
     QVERIFY_THROWS_EXCEPTION(Error, loadFieldFile(empty.fileName().toStdString()));
+}
+
+// Found by fuzz_field: nlohmann-json throws out_of_range (not parse_error) for number
+// literals beyond a double, and type_error for members of an unexpected type; both
+// escaped the readers and terminated the process.
+void TestFieldFiles::regressionJsonLibraryErrorsBecomeErrors()
+{
+    const std::string huge = "{\"type\":\"Polygon\",\"coordinates\":[[[1" + std::string(400, '0') + ",0]]]}";
+    for (const std::string& text : {huge, std::string(R"({"areas":[{"outline":[{"x":1)") + std::string(400, '9') + "}]}]}"})
+        for (auto reader : {&readGeoJson, &readOpenMower}) {
+            try {
+                reader(text);
+                QFAIL("accepted");
+            } catch (const Error& e) {
+                QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("not valid JSON")), e.what());
+            }
+        }
+    // Members of the wrong type read as absent, with the readers' own messages.
+    QVERIFY_THROWS_EXCEPTION(Error, readGeoJson(R"({"type":5})"));
+    QVERIFY_THROWS_EXCEPTION(Error, readGeoJson(R"({"type":"FeatureCollection","features":[7]})"));
+    const auto oddGeometry = readGeoJson(R"({"type":"Feature","geometry":{"type":[1]}})");
+    QVERIFY(oddGeometry.boundaries.empty());
+    QCOMPARE(oddGeometry.problems.size(), std::size_t(1));
+    QCOMPARE(oddGeometry.problems[0].code, std::string("ignored-geometry"));
+    QVERIFY_THROWS_EXCEPTION(Error, readGeoJson(R"({"type":"GeometryCollection","geometries":3})"));
+    QVERIFY_THROWS_EXCEPTION(Error, readOpenMower(R"({"areas":[{"properties":{"type":"mow"},"outline":[{"x":"1","y":2}]}]})"));
+    QVERIFY_THROWS_EXCEPTION(Error, readOpenMower(R"({"areas":[],"datum":{"lat":"north"}})"));
+    const auto props = readGeoJson(R"({"type":"Feature","properties":[1,2],"geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]}})");
+    QCOMPARE(props.boundaries.size(), std::size_t(1));
 }
 
 int runFieldFileTests(int argc, char** argv)
