@@ -23,6 +23,9 @@ add_library(Parkbot::core ALIAS parkbot_core)
 
 # Each stage folder lists its own sources (no GLOB): see the included file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning/planning.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/localization/localization.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/guidance/guidance.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mission/mission.cmake)
 
 generate_export_header(parkbot_core
   BASE_NAME PARKBOT_CORE

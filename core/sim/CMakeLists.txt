@@ -2,6 +2,9 @@
 # real robot build (only parkbot-onboard --sim and tests use it).
 add_library(parkbot_sim STATIC
   sim_clock.cpp
+  skid_steer_robot.cpp
+  inertial_models.cpp
+  gnss_receiver_sim.cpp
 )
 target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(parkbot_sim PUBLIC parkbot_core)

@@ -43,6 +43,26 @@ double geodesicArea_m2(const QJsonArray& ring)
     return area;
 }
 
+// The shortcut that yields the brief's 44.87 m^2: an equirectangular projection on a sphere of
+// radius 6378137 m around the ring's mean latitude, then the shoelace formula.
+double sphericalEquirectangularArea_m2(const QJsonArray& ring)
+{
+    constexpr double radius_m = 6378137.0;
+    constexpr double degToRad = 3.14159265358979323846 / 180.0;
+    const qsizetype n = ring.size() - 1; // the closing vertex is repeated
+    double meanLat_deg = 0;
+    for (qsizetype i = 0; i < n; ++i)
+        meanLat_deg += ring[i].toArray()[1].toDouble() / double(n);
+    double twiceArea = 0;
+    for (qsizetype i = 0; i < n; ++i) {
+        const QJsonArray a = ring[i].toArray(), b = ring[i + 1].toArray();
+        const double xa = a[0].toDouble() * degToRad * radius_m * std::cos(meanLat_deg * degToRad);
+        const double xb = b[0].toDouble() * degToRad * radius_m * std::cos(meanLat_deg * degToRad);
+        twiceArea += xa * b[1].toDouble() * degToRad * radius_m - xb * a[1].toDouble() * degToRad * radius_m;
+    }
+    return std::abs(twiceArea) / 2;
+}
+
 QJsonObject readJson(const QString& path)
 {
     QFile f(path);
@@ -153,6 +173,9 @@ void TestFieldFiles::paperFieldArea()
     // The brief's 44.87 m^2 is the spherical (R = 6378137 m) figure; on WGS84 the lawn is
     // 44.79 m^2 (docs/file-formats.md explains the 0.18 % difference).
     QVERIFY(std::abs(f.boundaryArea_m2() - 44.79) < 0.01);
+    const double spherical = sphericalEquirectangularArea_m2(
+        features[0].toObject()[QStringLiteral("geometry")].toObject()[QStringLiteral("coordinates")].toArray()[0].toArray());
+    QVERIFY2(std::abs(spherical - 44.87) < 0.01, qPrintable(QString::number(spherical, 'f', 4)));
 }
 
 void TestFieldFiles::fields2CoverParcelArea()
