@@ -26,6 +26,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/planning/planning.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/localization/localization.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/guidance/guidance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mission/mission.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/safety/safety.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/perception/perception.cmake)
 
 generate_export_header(parkbot_core
   BASE_NAME PARKBOT_CORE

@@ -5,7 +5,10 @@ add_library(parkbot_sim STATIC
   skid_steer_robot.cpp
   inertial_models.cpp
   gnss_receiver_sim.cpp
+  sim_world.cpp
+  camera_renderer.cpp
+  rake_model.cpp
 )
 target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(parkbot_sim PUBLIC parkbot_core)
+target_link_libraries(parkbot_sim PUBLIC parkbot_core PRIVATE opencv_imgproc)
 parkbot_set_warnings(parkbot_sim)
