@@ -38,7 +38,16 @@ bool parseArgs(QCommandLineParser& parser, const QString& command, const QString
         return false;
     }
     if (parser.isSet(help)) {
-        QTextStream(stdout) << parser.helpText();
+        // Qt names the program by its path in the usage line; name the subcommand instead.
+        QString text = parser.helpText();
+        const QString usage = QStringLiteral("Usage: ");
+        if (text.startsWith(usage)) {
+            qsizetype end = usage.size();
+            while (end < text.size() && text[end] != QLatin1Char(' ') && text[end] != QLatin1Char('\n'))
+                ++end;
+            text.replace(usage.size(), end - usage.size(), QStringLiteral("parkbot ") + command);
+        }
+        QTextStream(stdout) << text;
         *exitCode = kExitOk;
         return false;
     }

@@ -22,7 +22,7 @@ constexpr CatalogueEntry kCatalogue[] = {
     {"gnss", "gnss decode FILE                         decode a receiver log (NMEA, UBX) to JSON lines"},
     {"rtcm", "rtcm stats FILE                          count RTCM3 messages and CRC errors"},
     {"ntrip", "ntrip URL [--user U] [--password P] [--gga LAT,LON] [--seconds N] [--out FILE]"},
-    {"mavlink", "mavlink decode FILE [--tlog] [--json]    count MAVLink frames by id"},
+    {"mavlink", "mavlink decode FILE [--tlog] [--json] [--frames]   count (and decode) MAVLink frames by id"},
     {"trials", "trials list|show ID|export ID --format tlog|csv|geojson [--db FILE]"},
     {"classify", "classify --model M IMAGE...             trash / no-trash for images"},
     {"evaluate", "evaluate --model M DATASET [--json]     accuracy of a classifier on a dataset"},

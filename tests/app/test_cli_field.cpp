@@ -42,6 +42,7 @@ private slots:
     void localOriginOption();
     void usageErrors();
     void convertThenCheck();
+    void regressionSubcommandHelpNamesTheSubcommand();
 };
 
 void TestCliField::helpListsEveryCommand()
@@ -131,6 +132,14 @@ void TestCliField::convertThenCheck()
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 4);
     QVERIFY(std::abs(o[QStringLiteral("area_m2")].toDouble() - 4166.78) < 0.01);
+}
+
+void TestCliField::regressionSubcommandHelpNamesTheSubcommand()
+{
+    // The usage line used to name the program by its build path (./build/bin/parkbot).
+    const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--help")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.startsWith("Usage: parkbot field check [options]"), r.out.left(80).constData());
 }
 
 QTEST_GUILESS_MAIN(TestCliField)

@@ -1,0 +1,145 @@
+#pragma once
+// The Parkbot dialect (ids 52000-52009; comms/mavlink/parkbot.xml, docs/protocol.md).
+// Wire order as the MAVLink generator lays it out; tests/mavlink checks layouts and
+// CRC_EXTRA against the XML through node-mavlink's generator. Pure C++.
+
+#include "parkbot/comms/mavlink/message_info.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace parkbot::comms::mavlink::msg {
+
+/// PARKBOT_FRAME_CLASSIFICATION (#52000): one camera frame's classification.
+struct ParkbotFrameClassification {
+    static constexpr std::uint32_t kId = 52000;
+    static constexpr const char* kName = "PARKBOT_FRAME_CLASSIFICATION";
+    static constexpr std::uint8_t kCrcExtra = 70;
+
+    std::uint64_t time_usec = 0; ///< us since robot boot
+    std::uint32_t frame_index = 0;
+    float p_trash = 0;           ///< 0..1
+    float moving_average = 0;    ///< 0..1, last 10 decisions
+    std::int32_t lat = 0;        ///< degE7, patch centre
+    std::int32_t lon = 0;        ///< degE7
+    std::uint8_t decision = 0;   ///< 1 trash
+    std::uint8_t model_id = 0;
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("frame_index", frame_index);
+        v("p_trash", p_trash);
+        v("moving_average", moving_average);
+        v("lat", lat);
+        v("lon", lon);
+        v("decision", decision);
+        v("model_id", model_id);
+    }
+};
+
+/// PARKBOT_DETECTION (#52001): the moving average passed the pickup threshold.
+struct ParkbotDetection {
+    static constexpr std::uint32_t kId = 52001;
+    static constexpr const char* kName = "PARKBOT_DETECTION";
+    static constexpr std::uint8_t kCrcExtra = 132;
+
+    std::uint64_t time_usec = 0; ///< us since robot boot
+    std::uint32_t detection_id = 0;
+    std::int32_t lat = 0;        ///< degE7
+    std::int32_t lon = 0;        ///< degE7
+    float x_m = 0;               ///< m east of the field origin
+    float y_m = 0;               ///< m north of the field origin
+    float confidence = 0;        ///< 0..1
+    std::uint16_t thumbnail_id = 0; ///< image transfer id, 0 none
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("detection_id", detection_id);
+        v("lat", lat);
+        v("lon", lon);
+        v("x_m", x_m);
+        v("y_m", y_m);
+        v("confidence", confidence);
+        v("thumbnail_id", thumbnail_id);
+    }
+};
+
+/// PARKBOT_PICKUP_RESULT (#52002): outcome of one rake cycle.
+struct ParkbotPickupResult {
+    static constexpr std::uint32_t kId = 52002;
+    static constexpr const char* kName = "PARKBOT_PICKUP_RESULT";
+    static constexpr std::uint8_t kCrcExtra = 223;
+
+    std::uint64_t time_usec = 0;  ///< us since robot boot, end of cycle
+    std::uint32_t detection_id = 0;
+    std::uint32_t duration_ms = 0; ///< ms
+    std::int32_t lat = 0;         ///< degE7
+    std::int32_t lon = 0;         ///< degE7
+    std::uint8_t result = 0;      ///< 0 picked, 1 missed, 2 aborted, 3 too large
+    std::uint8_t bin_fill = 255;  ///< percent, 255 unknown
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("detection_id", detection_id);
+        v("duration_ms", duration_ms);
+        v("lat", lat);
+        v("lon", lon);
+        v("result", result);
+        v("bin_fill", bin_fill);
+    }
+};
+
+/// PARKBOT_SIM_TRUTH (#52003): the simulated world's true state (simulation only).
+struct ParkbotSimTruth {
+    static constexpr std::uint32_t kId = 52003;
+    static constexpr const char* kName = "PARKBOT_SIM_TRUTH";
+    static constexpr std::uint8_t kCrcExtra = 15;
+
+    std::uint64_t time_usec = 0;    ///< us of simulated time
+    std::int32_t lat = 0;           ///< degE7
+    std::int32_t lon = 0;           ///< degE7
+    float x_m = 0;                  ///< m east of the field origin
+    float y_m = 0;                  ///< m north of the field origin
+    float yaw_rad = 0;              ///< rad counter-clockwise from east
+    float gyro_bias_rad_s = 0;      ///< rad/s
+    std::uint16_t items_total = 0;
+    std::uint16_t items_collected = 0;
+    std::uint16_t items_driven_over = 0;
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("lat", lat);
+        v("lon", lon);
+        v("x_m", x_m);
+        v("y_m", y_m);
+        v("yaw_rad", yaw_rad);
+        v("gyro_bias_rad_s", gyro_bias_rad_s);
+        v("items_total", items_total);
+        v("items_collected", items_collected);
+        v("items_driven_over", items_driven_over);
+    }
+};
+
+/// PARKBOT_PLAN_DIGEST (#52004): the robot's coverage plan digest.
+struct ParkbotPlanDigest {
+    static constexpr std::uint32_t kId = 52004;
+    static constexpr const char* kName = "PARKBOT_PLAN_DIGEST";
+    static constexpr std::uint8_t kCrcExtra = 209;
+
+    std::uint32_t waypoint_count = 0;
+    std::uint32_t free_cells = 0;
+    std::array<std::uint8_t, 32> digest{}; ///< SHA-256 of the plan
+
+    template <class V> void visit(V& v)
+    {
+        v("waypoint_count", waypoint_count);
+        v("free_cells", free_cells);
+        v("digest", digest);
+    }
+};
+
+} // namespace parkbot::comms::mavlink::msg

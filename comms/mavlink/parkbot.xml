@@ -1,0 +1,63 @@
+<?xml version="1.0"?>
+<!-- Parkbot dialect: only what has no standard message (docs/protocol.md). Ids 52000-52009,
+     unused by common.xml, ardupilotmega.xml and the other dialects node-mavlink ships.
+     Used with common.xml; the C++ definitions are comms/include/parkbot/comms/mavlink/messages_parkbot.hpp,
+     checked against this file by tests/mavlink (tools/mavlink/parkbot_dialect.js). -->
+<mavlink>
+  <include>common.xml</include>
+  <version>3</version>
+  <dialect>52</dialect>
+  <messages>
+    <message id="52000" name="PARKBOT_FRAME_CLASSIFICATION">
+      <description>Classification of one camera frame (the 0.3 m x 0.3 m patch ahead of the robot).</description>
+      <field type="uint64_t" name="time_usec" units="us">Frame time, since robot boot.</field>
+      <field type="uint32_t" name="frame_index">Camera frame counter.</field>
+      <field type="float" name="p_trash">Classifier probability of trash, 0..1.</field>
+      <field type="float" name="moving_average">Moving average of the last 10 frame decisions, 0..1.</field>
+      <field type="int32_t" name="lat" units="degE7">Latitude of the patch centre (WGS84).</field>
+      <field type="int32_t" name="lon" units="degE7">Longitude of the patch centre (WGS84).</field>
+      <field type="uint8_t" name="decision">1: trash (p_trash &gt;= threshold), 0: no trash.</field>
+      <field type="uint8_t" name="model_id">Classifier in use (0 default).</field>
+    </message>
+    <message id="52001" name="PARKBOT_DETECTION">
+      <description>A detection event: the moving average passed the pickup threshold.</description>
+      <field type="uint64_t" name="time_usec" units="us">Event time, since robot boot.</field>
+      <field type="uint32_t" name="detection_id">Detection counter of this run (links PARKBOT_PICKUP_RESULT).</field>
+      <field type="int32_t" name="lat" units="degE7">Latitude of the item (WGS84).</field>
+      <field type="int32_t" name="lon" units="degE7">Longitude of the item (WGS84).</field>
+      <field type="float" name="x_m" units="m">East of the field origin.</field>
+      <field type="float" name="y_m" units="m">North of the field origin.</field>
+      <field type="float" name="confidence">Moving average at the event, 0..1.</field>
+      <field type="uint16_t" name="thumbnail_id">Image transfer carrying the JPEG thumbnail (0: none).</field>
+    </message>
+    <message id="52002" name="PARKBOT_PICKUP_RESULT">
+      <description>Outcome of one rake pickup cycle.</description>
+      <field type="uint64_t" name="time_usec" units="us">End of the cycle, since robot boot.</field>
+      <field type="uint32_t" name="detection_id">The detection this pickup answers.</field>
+      <field type="uint32_t" name="duration_ms" units="ms">Cycle duration.</field>
+      <field type="int32_t" name="lat" units="degE7">Latitude where the rake acted.</field>
+      <field type="int32_t" name="lon" units="degE7">Longitude where the rake acted.</field>
+      <field type="uint8_t" name="result">0 picked up, 1 missed, 2 aborted, 3 item too large.</field>
+      <field type="uint8_t" name="bin_fill">Bin fill level, percent (255 unknown).</field>
+    </message>
+    <message id="52003" name="PARKBOT_SIM_TRUTH">
+      <description>Simulation only: the simulated world's true state, for scoring (never used by the autonomy).</description>
+      <field type="uint64_t" name="time_usec" units="us">Simulated time, since start.</field>
+      <field type="int32_t" name="lat" units="degE7">True latitude.</field>
+      <field type="int32_t" name="lon" units="degE7">True longitude.</field>
+      <field type="float" name="x_m" units="m">True position east of the field origin.</field>
+      <field type="float" name="y_m" units="m">True position north of the field origin.</field>
+      <field type="float" name="yaw_rad" units="rad">True heading, counter-clockwise from east.</field>
+      <field type="float" name="gyro_bias_rad_s" units="rad/s">Current simulated gyro bias.</field>
+      <field type="uint16_t" name="items_total">Trash items in the world.</field>
+      <field type="uint16_t" name="items_collected">Items in the bin.</field>
+      <field type="uint16_t" name="items_driven_over">Items the detection zone has passed over.</field>
+    </message>
+    <message id="52004" name="PARKBOT_PLAN_DIGEST">
+      <description>The robot's coverage plan digest; the station refuses to start when it differs from its own.</description>
+      <field type="uint32_t" name="waypoint_count">Waypoints in the plan.</field>
+      <field type="uint32_t" name="free_cells">Free cells of the plan.</field>
+      <field type="uint8_t[32]" name="digest">SHA-256 of the plan.</field>
+    </message>
+  </messages>
+</mavlink>
