@@ -2,3 +2,4 @@
 # docs/benchmarks.md with the command that produced them. Not run by scripts/test.
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/comms.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/autonomy.cmake)

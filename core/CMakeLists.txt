@@ -28,6 +28,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/guidance/guidance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mission/mission.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/safety/safety.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/perception/perception.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/autonomy/autonomy.cmake)
 
 generate_export_header(parkbot_core
   BASE_NAME PARKBOT_CORE

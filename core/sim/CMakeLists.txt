@@ -8,6 +8,7 @@ add_library(parkbot_sim STATIC
   sim_world.cpp
   camera_renderer.cpp
   rake_model.cpp
+  sim_rig.cpp
 )
 target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(parkbot_sim PUBLIC parkbot_core PRIVATE opencv_imgproc)

@@ -77,17 +77,19 @@ cv::Mat CameraRenderer::render(const SimWorld& world, const RobotTruth& robot)
                 row[c][k] = static_cast<std::uint8_t>(std::clamp(bgr[k] * light, 0.0, 255.0));
         }
     }
-    cv::Mat frame;
-    cv::resize(small, frame, {300, 300}, 0, 0, cv::INTER_LINEAR);
+    // Sensor noise at the rendered resolution (a real sensor's noise is also smoothed by the
+    // down-scaling its driver does), then up to 300 x 300.
     if (p_.pixelNoise > 0) {
-        cv::Mat noise(frame.size(), CV_16SC3);
+        cv::Mat noise(small.size(), CV_16SC3);
         cv::RNG rng(static_cast<std::uint64_t>(random_.uniform(0, 4294967295.0)));
         rng.fill(noise, cv::RNG::NORMAL, 0, p_.pixelNoise);
         cv::Mat wide;
-        frame.convertTo(wide, CV_16SC3);
+        small.convertTo(wide, CV_16SC3);
         wide += noise;
-        wide.convertTo(frame, CV_8UC3); // saturating
+        wide.convertTo(small, CV_8UC3); // saturating
     }
+    cv::Mat frame;
+    cv::resize(small, frame, {300, 300}, 0, 0, cv::INTER_LINEAR);
     return frame;
 }
 

@@ -14,7 +14,7 @@ namespace parkbot::sim {
 struct CameraParameters {
     double patchSize_m = 0.3;        ///< side of the square patch seen
     double lookAhead_m = 0.45;       ///< patch centre ahead of the robot's reference point
-    int renderSize_px = 150;         ///< rendered at this size, then scaled to 300 (speed)
+    int renderSize_px = 100;         ///< rendered at this size (3 mm pixels), then scaled to 300 (speed)
     double pixelNoise = 6.0;         ///< sensor noise, grey levels (1 sigma)
     Point2 robotFootprint_m{0.6, 0.5}; ///< length and width of the body (for its shadow)
 };

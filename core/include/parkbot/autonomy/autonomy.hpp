@@ -1,0 +1,136 @@
+#pragma once
+// The robot's autonomy for one mission: localisation, guidance, perception, pickup, safety and
+// the mission states, wired together and driven by the onboard loop. Sensor samples and
+// commands go in as they arrive; step() is called at the control rate and returns the drive
+// command; everything worth reporting is queued as events. No I/O and no clock of its own:
+// the caller owns time, so the same code runs against the simulator and the real robot.
+
+#include "parkbot/autonomy/autonomy_events.hpp"
+#include "parkbot/autonomy/pickup_actuator.hpp"
+#include "parkbot/core_export.hpp"
+#include "parkbot/field/field.hpp"
+#include "parkbot/guidance/path_follower.hpp"
+#include "parkbot/localization/ekf_localizer.hpp"
+#include "parkbot/localization/two_fix_dead_reckoning.hpp"
+#include "parkbot/mission/mission_state_machine.hpp"
+#include "parkbot/perception/classifier.hpp"
+#include "parkbot/perception/decision_rule.hpp"
+#include "parkbot/safety/geofence.hpp"
+#include "parkbot/safety/safety_monitors.hpp"
+
+#include <deque>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+namespace parkbot::autonomy {
+
+enum class Localizer { Ekf, PaperTwoFix };
+
+/// The follower's defaults, slowed to 0.2 m/s: the paper's rule needs an item in view for 10
+/// consecutive frames (1 s at 10 frames/s), and the 0.3 m patch passes over a 3 cm cap in
+/// (0.3 + 0.03) / v seconds, so v must stay below about 0.3 m/s.
+PARKBOT_CORE_EXPORT guidance::FollowerParameters defaultMissionFollower();
+
+struct AutonomyConfig {
+    Localizer localizer = Localizer::Ekf;
+    localization::EkfParameters ekf;
+    localization::TwoFixParameters twoFix;
+    guidance::FollowerParameters follower = defaultMissionFollower();
+    perception::DecisionParameters decision;
+    safety::GeofenceParameters geofence;
+    safety::RtkGateParameters rtkGate;
+    double linkLossTimeout_s = 3.0;
+    double cameraLookAhead_m = 0.45; ///< where the camera's patch centre is ahead of the robot
+    /// Without a yaw the robot creeps straight ahead this far at most, so GNSS sees it move and
+    /// the estimator gets its heading (start with the robot facing into the field).
+    double alignCreep_m = 0.6;
+    double alignSpeed_mps = 0.2;
+    double lowBattery_percent = 15.0;
+    double batteryRecovered_percent = 20.0;
+    std::size_t maxQueuedEvents = 10000; ///< oldest frame verdicts are dropped first beyond this
+};
+
+struct DriveCommand {
+    double speed_mps = 0.0;
+    double yawRate_radps = 0.0;
+};
+
+/// A snapshot for telemetry.
+struct AutonomyStatus {
+    double t_s = 0.0;
+    mission::MissionState state = mission::MissionState::Idle;
+    std::uint32_t failsafes = 0;
+    localization::PoseEstimate pose;
+    localization::LocalizationHealth health;
+    localization::FixType fix = localization::FixType::None;
+    double gnssHAcc_m = 0.0;
+    double crossTrack_m = 0.0;
+    std::size_t leg = 0, legs = 0;
+    double distanceDone_m = 0.0, pathLength_m = 0.0;
+    double battery_percent = 100.0;
+    std::uint32_t frames = 0, detections = 0, pickupsTried = 0, pickupsSucceeded = 0;
+    std::size_t droppedEvents = 0;
+};
+
+class PARKBOT_CORE_EXPORT Autonomy {
+public:
+    /// path_m: the coverage path, local ENU metres. Throws parkbot::Error for an unusable path,
+    /// a field too narrow for the geofence, or invalid parameters.
+    Autonomy(const Field& field, std::vector<Point2> path_m, const AutonomyConfig& config,
+             std::unique_ptr<perception::Classifier> classifier, PickupActuator& actuator);
+
+    void addGyro(const localization::GyroSample& s) { estimator_->addGyro(s); }
+    void addOdometry(const localization::OdometrySample& s) { estimator_->addOdometry(s); }
+    void addGnss(const localization::GnssFix& fix);
+    void addFrame(double t_s, const cv::Mat& frameBgr);
+    void stationHeartbeat(double t_s) { link_.heartbeat(t_s); }
+    void batteryLevel(double t_s, double remaining_percent);
+    /// An operator command; the result is also queued as an event.
+    mission::Transition command(double t_s, mission::Command c);
+
+    /// One control step at robot time t_s: checks failsafes, advances pickups, guides.
+    DriveCommand step(double t_s);
+
+    AutonomyStatus status() const;
+    /// True when a camera frame would be looked at now (running and following a leg); lets a
+    /// caller skip decoding or rendering frames nobody will classify.
+    bool wantsFrames() const;
+    /// Takes the queued events (oldest first).
+    std::vector<AutonomyEvent> takeEvents();
+    const mission::MissionStateMachine& mission() const { return mission_; }
+    const std::string& classifierName() const { return classifierName_; }
+
+private:
+    void note(double t_s, const mission::Transition& t);
+    void push(AutonomyEvent e);
+    void updateFailsafes(double t_s);
+
+    AutonomyConfig config_;
+    std::unique_ptr<localization::PoseEstimator> estimator_;
+    guidance::PathFollower follower_;
+    std::unique_ptr<perception::Classifier> classifier_;
+    std::string classifierName_;
+    perception::TrashDecisionRule rule_;
+    PickupActuator& actuator_;
+    safety::Geofence geofence_;
+    safety::LinkLossMonitor link_;
+    safety::RtkGate rtkGate_;
+    safety::BatteryMonitor battery_;
+    mission::MissionStateMachine mission_;
+
+    std::deque<AutonomyEvent> events_;
+    std::size_t droppedEvents_ = 0;
+    double t_s_ = 0.0;
+    localization::FixType lastFix_ = localization::FixType::None;
+    double lastHAcc_m_ = 0.0;
+    double battery_percent_ = 100.0;
+    guidance::GuidanceOutput lastGuidance_;
+    std::uint32_t frames_ = 0, detections_ = 0, pickupsTried_ = 0, pickupsSucceeded_ = 0;
+    double pickupStarted_s_ = 0.0;
+    double lastStep_s_ = -1.0;
+    double alignCreptSoFar_m_ = 0.0;
+    bool alignFailedReported_ = false;
+};
+
+} // namespace parkbot::autonomy
