@@ -11,5 +11,5 @@ parkbot_set_warnings(parkbot_comms)
 # Each area lists its own sources (no GLOB): see the included files.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink/mavlink.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gnss/gnss.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/link/link.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/vehicle/vehicle.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/link/link.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/vehicle/vehicle.cmake)
