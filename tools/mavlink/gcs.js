@@ -40,6 +40,7 @@ const gcs = new nm.MavLinkProtocolV2(255, 190, key ? nm.MavLinkProtocolV2.IFLAG_
 let peer = null;
 let received = 0;
 let seq = 0;
+let lastSigned = 0; // ms; MAVLink signing needs strictly increasing timestamps per stream
 
 function answer() {
   const hb = new nm.minimal.Heartbeat();
@@ -47,7 +48,12 @@ function answer() {
   hb.autopilot = nm.minimal.MavAutopilot.INVALID;
   hb.mavlinkVersion = 3;
   let buffer = gcs.serialize(hb, seq++ & 255);
-  if (key) buffer = gcs.sign(buffer, 7, key);
+  // Several answers can fall in one millisecond (Date.now()'s resolution): step the
+  // timestamp on, as the signing spec asks, or the receiver rightly rejects them as replays.
+  if (key) {
+    lastSigned = Math.max(Date.now(), lastSigned + 1);
+    buffer = gcs.sign(buffer, 7, key, lastSigned);
+  }
   socket.send(buffer, peer.port, peer.address);
 }
 
