@@ -1,50 +1,57 @@
-// parkbot-onboard: the robot daemon (wiring only). This build checks its command line
-// and its field; the autonomy loop and the simulator arrive with the onboard issue, and
-// until then it says so and exits non-zero rather than pretending to drive.
-#include "parkbot/comms/link_url.hpp"
+// parkbot-onboard: the robot daemon (wiring only). With --sim: the simulated robot and its
+// autonomy, talking MAVLink 2 to the station over --link (sim_mission_runner.hpp).
+#include "onboard_options.hpp"
+#include "sim_mission_runner.hpp"
+
+#include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/vehicle/mav_enums.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
 
-#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QTextStream>
+
+#include <memory>
 
 int main(int argc, char* argv[])
 {
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("parkbot-onboard"));
     QCoreApplication::setApplicationVersion(QStringLiteral(PARKBOT_VERSION_STRING));
-
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Parkbot robot daemon"));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption sim(QStringLiteral("sim"), QStringLiteral("Run against the simulated world."));
-    const QCommandLineOption field(QStringLiteral("field"), QStringLiteral("Field file (simulation world)."),
-                                   QStringLiteral("FIELD"));
-    const QCommandLineOption link(QStringLiteral("link"), QStringLiteral("Link to the station, e.g. udp://127.0.0.1:14550."),
-                                  QStringLiteral("URL"));
-    parser.addOptions({sim, field, link});
-    parser.process(app);
-
     QTextStream err(stderr);
+
+    QString error;
+    bool exitNow = false;
+    const auto options = parkbot::onboard::parseOnboardOptions(app.arguments(), &error, &exitNow);
+    if (exitNow)
+        return 0;
+    if (!options) {
+        err << "parkbot-onboard: " << error << " (see --help)\n";
+        return 2;
+    }
     try {
-        if (parser.isSet(link))
-            parkbot::comms::LinkUrl::parse(parser.value(link).toStdString());
-        if (parser.isSet(field)) {
-            const auto result = parkbot::loadFieldFile(parser.value(field).toStdString());
-            if (!result.ok()) {
-                for (const auto& p : result.problems)
-                    if (p.severity == parkbot::Severity::Error)
-                        err << "parkbot-onboard: " << parser.value(field) << ": "
-                            << QString::fromStdString(parkbot::describe(p)) << '\n';
-                return 1;
-            }
+        const auto loaded = parkbot::loadFieldFile(options->fieldPath.toStdString());
+        if (!loaded.ok()) {
+            for (const auto& p : loaded.problems)
+                if (p.severity == parkbot::Severity::Error)
+                    err << "parkbot-onboard: " << options->fieldPath << ": " << QString::fromStdString(parkbot::describe(p))
+                        << '\n';
+            return 1;
         }
+        using namespace parkbot::comms;
+        link::MavlinkLink link(options->link, vehicle::kRobotSysid, vehicle::kRobotCompid);
+        QObject::connect(&link, &link::MavlinkLink::problem,
+                         [&err](const QString& message) { err << "parkbot-onboard: link: " << message << '\n' << Qt::flush; });
+        parkbot::onboard::SimMissionRunner runner(*options, loaded.fields.front(), link);
+        QObject::connect(&runner, &parkbot::onboard::SimMissionRunner::finished, &app, &QCoreApplication::exit);
+        link.start();
+        runner.start();
+        err << "parkbot-onboard: simulating " << QString::fromStdString(loaded.fields.front().name()) << " on "
+            << link.describe() << '\n'
+            << Qt::flush;
+        return app.exec();
     } catch (const parkbot::Error& e) {
         err << "parkbot-onboard: " << e.what() << '\n';
         return 1;
     }
-    err << "parkbot-onboard: the autonomy loop is not built yet; nothing to run\n";
-    return 2;
 }

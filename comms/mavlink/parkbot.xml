@@ -57,7 +57,7 @@
       <description>The robot's coverage plan digest; the station refuses to start when it differs from its own.</description>
       <field type="uint32_t" name="waypoint_count">Waypoints in the plan.</field>
       <field type="uint32_t" name="free_cells">Free cells of the plan.</field>
-      <field type="uint8_t[32]" name="digest">SHA-256 of the plan.</field>
+      <field type="uint8_t[32]" name="digest">The planner digest as 16 ASCII hex digits, zero padded.</field>
     </message>
   </messages>
 </mavlink>

@@ -132,7 +132,7 @@ struct ParkbotPlanDigest {
 
     std::uint32_t waypoint_count = 0;
     std::uint32_t free_cells = 0;
-    std::array<std::uint8_t, 32> digest{}; ///< SHA-256 of the plan
+    std::array<std::uint8_t, 32> digest{}; ///< planner digest, 16 ASCII hex digits, zero padded
 
     template <class V> void visit(V& v)
     {

@@ -1,0 +1,99 @@
+#include "onboard_options.hpp"
+
+#include <QCommandLineParser>
+#include <QTextStream>
+
+namespace parkbot::onboard {
+
+std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, QString* error, bool* exitNow)
+{
+    *exitNow = false;
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Parkbot robot daemon. With --sim it drives a simulated robot in a simulated park (DESIGN.md §6), "
+        "talking MAVLink 2 to the station over --link."));
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help."));
+    const QCommandLineOption version(QStringLiteral("version"), QStringLiteral("Show the version."));
+    const QCommandLineOption sim(QStringLiteral("sim"), QStringLiteral("Run against the simulated world."));
+    const QCommandLineOption field(QStringLiteral("field"), QStringLiteral("Field file: the simulated park and the mission area."),
+                                   QStringLiteral("FIELD"));
+    const QCommandLineOption link(QStringLiteral("link"),
+                                  QStringLiteral("Link to the station (default udp://127.0.0.1:14550)."), QStringLiteral("URL"));
+    const QCommandLineOption trash(QStringLiteral("trash"), QStringLiteral("Litter items in the world (default 10)."),
+                                   QStringLiteral("N"));
+    const QCommandLineOption distractors(QStringLiteral("distractors"),
+                                         QStringLiteral("Leaves, twigs and flowers in the world (default 10)."),
+                                         QStringLiteral("N"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Seed of the world and the sensors (default 1)."),
+                                  QStringLiteral("S"));
+    const QCommandLineOption speedUp(QStringLiteral("speed-up"),
+                                     QStringLiteral("Simulated seconds per wall second; 0 = as fast as possible (default 1)."),
+                                     QStringLiteral("K"));
+    const QCommandLineOption localizer(QStringLiteral("localizer"),
+                                       QStringLiteral("ekf (default) or paper (the paper's two-fix dead reckoning)."),
+                                       QStringLiteral("NAME"));
+    const QCommandLineOption maxTime(QStringLiteral("max-sim-time"),
+                                     QStringLiteral("End the mission after this many simulated seconds from its start (default 7200)."),
+                                     QStringLiteral("S"));
+    const QCommandLineOption exitDone(QStringLiteral("exit-when-done"),
+                                      QStringLiteral("Quit 3 s after the mission is done and the truth is reported."));
+    parser.addOptions({help, version, sim, field, link, trash, distractors, seed, speedUp, localizer, maxTime, exitDone});
+    if (!parser.parse(arguments)) {
+        *error = parser.errorText();
+        return std::nullopt;
+    }
+    if (parser.isSet(help) || parser.isSet(version)) {
+        QTextStream(stdout) << (parser.isSet(help) ? parser.helpText()
+                                                   : QStringLiteral("parkbot-onboard " PARKBOT_VERSION_STRING "\n"));
+        *exitNow = true;
+        return std::nullopt;
+    }
+    OnboardOptions o;
+    o.sim = parser.isSet(sim);
+    o.fieldPath = parser.value(field);
+    if (parser.isSet(link))
+        o.link = parser.value(link);
+    const auto number = [&](const QCommandLineOption& opt, double lo, double hi, double fallback, bool* ok) {
+        if (!parser.isSet(opt))
+            return fallback;
+        bool good = false;
+        const double v = parser.value(opt).toDouble(&good);
+        if (!good || v < lo || v > hi) {
+            *error = QStringLiteral("--%1 %2: expected a number from %3 to %4")
+                         .arg(opt.names().first(), parser.value(opt))
+                         .arg(lo)
+                         .arg(hi);
+            *ok = false;
+        }
+        return v;
+    };
+    bool ok = true;
+    o.trash = static_cast<int>(number(trash, 0, 10000, 10, &ok));
+    o.distractors = static_cast<int>(number(distractors, 0, 10000, 10, &ok));
+    o.seed = static_cast<std::uint64_t>(number(seed, 0, 4294967295.0, 1, &ok));
+    o.speedUp = number(speedUp, 0, 10000, 1.0, &ok);
+    o.maxSimTime_s = number(maxTime, 1, 1e7, 7200, &ok);
+    o.exitWhenDone = parser.isSet(exitDone);
+    if (parser.isSet(localizer)) {
+        const QString name = parser.value(localizer);
+        if (name != QStringLiteral("ekf") && name != QStringLiteral("paper")) {
+            *error = QStringLiteral("--localizer %1: expected ekf or paper").arg(name);
+            ok = false;
+        }
+        o.paperLocalizer = name == QStringLiteral("paper");
+    }
+    if (!ok)
+        return std::nullopt;
+    if (!o.sim) {
+        *error = QStringLiteral("only --sim is built so far: the real drivers (serial GNSS, camera, actuator bridge) "
+                                "are not wired yet");
+        return std::nullopt;
+    }
+    if (o.fieldPath.isEmpty()) {
+        *error = QStringLiteral("--sim needs --field FIELD");
+        return std::nullopt;
+    }
+    return o;
+}
+
+} // namespace parkbot::onboard

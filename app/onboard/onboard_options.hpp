@@ -1,0 +1,28 @@
+#pragma once
+// The command line of parkbot-onboard (DESIGN.md §8), parsed and checked in one place.
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+
+namespace parkbot::onboard {
+
+struct OnboardOptions {
+    bool sim = false;
+    QString fieldPath;
+    QString link = QStringLiteral("udp://127.0.0.1:14550");
+    int trash = 10;
+    int distractors = 10;
+    std::uint64_t seed = 1;
+    double speedUp = 1.0;      ///< simulated seconds per wall second; 0 = as fast as possible
+    bool paperLocalizer = false;
+    double maxSimTime_s = 7200; ///< the simulation ends here even if the mission has not
+    bool exitWhenDone = false;  ///< quit a few seconds after the mission is done (for scripted trials)
+};
+
+/// Parses argv; on error returns nothing and sets *error (one line); on --help/--version sets *exitNow.
+std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, QString* error, bool* exitNow);
+
+} // namespace parkbot::onboard

@@ -1,0 +1,183 @@
+#include "sim_mission_runner.hpp"
+
+#include "parkbot/comms/mavlink/messages_common.hpp"
+#include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/perception/colour_classifier.hpp"
+
+#include <cmath>
+
+namespace parkbot::onboard {
+
+namespace msg = comms::mavlink::msg;
+
+namespace {
+
+constexpr int kTickInterval_ms = 10;
+constexpr int kMaxStepsPerTick = 500; ///< at most 10 simulated seconds per tick (keeps the link served)
+
+msg::Heartbeat robotHeartbeat()
+{
+    msg::Heartbeat hb;
+    hb.type = 10;     // MAV_TYPE_GROUND_ROVER
+    hb.autopilot = 0; // MAV_AUTOPILOT_GENERIC
+    hb.base_mode = 1; // CUSTOM_MODE_ENABLED
+    hb.system_status = 3;
+    hb.mavlink_version = 3;
+    return hb;
+}
+
+sim::SimWorld makeWorld(const Field& field, const OnboardOptions& o)
+{
+    sim::WorldParameters wp;
+    wp.seed = o.seed;
+    wp.trashCount = o.trash;
+    wp.distractorCount = o.distractors;
+    return sim::SimWorld(field, wp);
+}
+
+} // namespace
+
+SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& field, comms::link::MavlinkLink& link,
+                                   QObject* parent)
+    : QObject(parent)
+    , options_(options)
+    , field_(field)
+    , plan_(planning::planCoverage(field_, {}))
+    , endpoint_(link, robotHeartbeat())
+    , telemetry_(endpoint_, link, field_)
+{
+    const auto& path = plan_.waypoints_local;
+    sim::RigParameters rp;
+    rp.seed = options_.seed;
+    // The operator puts the robot down at the plan's start, facing along the first lane.
+    const double yaw0 = std::atan2(path[1].y - path[0].y, path[1].x - path[0].x);
+    rig_ = std::make_unique<sim::SimRig>(makeWorld(field_, options_), rp, path[0], yaw0);
+    autonomy::AutonomyConfig config;
+    config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
+    autonomy_ = std::make_unique<autonomy::Autonomy>(field_, path, config,
+                                                     std::make_unique<perception::ColourClassifier>(), *rig_);
+    installMissionCommands(endpoint_.commands(),
+                           [this](mission::Command c) { return autonomy_->command(rig_->now_s(), c); });
+    timer_.setInterval(kTickInterval_ms);
+    connect(&timer_, &QTimer::timeout, this, &SimMissionRunner::tick);
+}
+
+void SimMissionRunner::start()
+{
+    endpoint_.start();
+    wall_.start();
+    timer_.start();
+    endpoint_.statusText(6, QStringLiteral("parkbot-onboard --sim: %1, %2 waypoints, plan %3")
+                                .arg(QString::fromStdString(field_.name()))
+                                .arg(plan_.waypoints_local.size())
+                                .arg(QString::fromStdString(plan_.report.digest)));
+}
+
+void SimMissionRunner::tick()
+{
+    const double wall_s = static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
+    const double dWall_s = wall_s - lastTickWall_s_;
+    lastTickWall_s_ = wall_s;
+    const auto before = autonomy_->mission().state();
+    const bool waiting = before == mission::MissionState::Idle || before == mission::MissionState::Armed;
+    if (!waiting && missionStart_s_ < 0)
+        missionStart_s_ = rig_->now_s();
+    // A robot waiting for the operator lives in real time; a running mission at the speed-up
+    // (0: as fast as this machine can, a bounded number of steps per tick so the link is served).
+    const double k = waiting ? 1.0 : options_.speedUp;
+    simBudget_s_ = k > 0 ? std::min(simBudget_s_ + dWall_s * k, 10.0) : 1e300;
+    const double step_s = sim::RigParameters{}.step_s;
+    for (int i = 0; i < kMaxStepsPerTick && simBudget_s_ >= step_s; ++i) {
+        if (!stepOnce())
+            break;
+        simBudget_s_ -= step_s;
+    }
+    if (k <= 0)
+        simBudget_s_ = 0;
+    if (wall_s - lastPlanReport_s_ >= 2.0) {
+        if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) // a status line every 2 s on stderr
+            qWarning("t %.1f state %s failsafes %s station %d", rig_->now_s(),
+                     mission::missionStateName(autonomy_->mission().state()).c_str(),
+                     mission::failsafeNames(autonomy_->mission().failsafes()).c_str(), int(endpoint_.stationAlive()));
+        reportPlan();
+        lastPlanReport_s_ = wall_s;
+    }
+    const auto state = autonomy_->mission().state();
+    const bool timeUp = missionStart_s_ >= 0 && rig_->now_s() - missionStart_s_ >= options_.maxSimTime_s;
+    if ((state == mission::MissionState::Done || timeUp) && doneAt_s_ < 0) {
+        doneAt_s_ = wall_s;
+        reportTruth();
+        truthReports_ = 1;
+    }
+    // The truth goes out three times, a second apart, so one lost datagram does not lose it.
+    if (doneAt_s_ >= 0 && truthReports_ < 3 && wall_s - doneAt_s_ >= truthReports_) {
+        reportTruth();
+        if (++truthReports_ == 3 && options_.exitWhenDone)
+            QTimer::singleShot(1000, this, [this, state] { emit finished(state == mission::MissionState::Done ? 0 : 3); });
+    }
+}
+
+bool SimMissionRunner::stepOnce()
+{
+    if (doneAt_s_ >= 0)
+        return false; // the trial is over: the robot stands still and reports
+    const sim::RigSamples s = rig_->step(command_.speed_mps, command_.yawRate_radps);
+    const double t = rig_->now_s();
+    // The link's health is judged in wall time by the endpoint (a real radio); the autonomy's
+    // monitor sees it as heartbeats on the simulation clock.
+    if (endpoint_.stationAlive())
+        autonomy_->stationHeartbeat(t);
+    autonomy_->addGyro(s.gyro);
+    autonomy_->addOdometry(s.odometry);
+    if (s.gnss)
+        autonomy_->addGnss(*s.gnss);
+    if (s.frameDue && autonomy_->wantsFrames())
+        autonomy_->addFrame(t, rig_->renderFrame());
+    autonomy_->batteryLevel(t, s.battery_percent);
+    command_ = autonomy_->step(t);
+    const auto events = autonomy_->takeEvents();
+    for (const auto& e : events)
+        if (std::holds_alternative<autonomy::Detection>(e))
+            rig_->noteDetection(t);
+    telemetry_.publishEvents(events);
+    const autonomy::AutonomyStatus status = autonomy_->status();
+    telemetry_.updateHeartbeat(status);
+    telemetry_.publishStatus(status);
+    return true;
+}
+
+void SimMissionRunner::reportPlan()
+{
+    msg::ParkbotPlanDigest m;
+    m.waypoint_count = static_cast<std::uint32_t>(plan_.waypoints_local.size());
+    m.free_cells = static_cast<std::uint32_t>(plan_.report.free_cells);
+    const std::string& d = plan_.report.digest;
+    for (std::size_t i = 0; i < d.size() && i < m.digest.size(); ++i)
+        m.digest[i] = static_cast<std::uint8_t>(d[i]);
+    endpoint_.send(m);
+}
+
+void SimMissionRunner::reportTruth()
+{
+    const sim::RobotTruth& truth = rig_->truth();
+    const sim::TrialScore score = rig_->score();
+    const GeoPoint g = field_.frame().toGeo2(truth.position_m);
+    msg::ParkbotSimTruth m;
+    m.time_usec = static_cast<std::uint64_t>(std::llround(truth.t_s * 1e6));
+    m.lat = static_cast<std::int32_t>(std::lround(g.lat_deg * 1e7));
+    m.lon = static_cast<std::int32_t>(std::lround(g.lon_deg * 1e7));
+    m.x_m = static_cast<float>(truth.position_m.x);
+    m.y_m = static_cast<float>(truth.position_m.y);
+    m.yaw_rad = static_cast<float>(truth.yaw_rad);
+    m.items_total = static_cast<std::uint16_t>(score.trash);
+    m.items_collected = static_cast<std::uint16_t>(score.picked);
+    m.items_driven_over = static_cast<std::uint16_t>(score.drivenOver);
+    endpoint_.send(m);
+    endpoint_.statusText(6, QStringLiteral("truth: %1/%2 picked, %3 seen, %4 detected")
+                                .arg(score.picked)
+                                .arg(score.trash)
+                                .arg(score.drivenOver)
+                                .arg(score.detected));
+}
+
+} // namespace parkbot::onboard

@@ -1,0 +1,60 @@
+#pragma once
+// parkbot-onboard --sim: the simulated robot (SimRig) and its autonomy (Autonomy) stepped on
+// the simulation clock, paced against the wall clock by the speed-up, with the station on the
+// other side of a real MAVLink link. The robot plans its own path from the field (the same
+// planner as the station) and reports the digest; at the end it reports the simulation truth.
+
+#include "command_bridge.hpp"
+#include "onboard_options.hpp"
+#include "telemetry_publisher.hpp"
+
+#include "parkbot/autonomy/autonomy.hpp"
+#include "parkbot/comms/vehicle/robot_endpoint.hpp"
+#include "parkbot/planning/coverage_planner.hpp"
+#include "parkbot/sim/sim_rig.hpp"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+namespace parkbot::onboard {
+
+class SimMissionRunner : public QObject {
+    Q_OBJECT
+public:
+    /// Throws parkbot::Error when the field cannot be planned or simulated.
+    SimMissionRunner(const OnboardOptions& options, const Field& field, comms::link::MavlinkLink& link,
+                     QObject* parent = nullptr);
+    void start();
+
+signals:
+    /// The simulation ended (mission done and reported, or the time limit).
+    void finished(int exitCode);
+
+private:
+    void tick();
+    bool stepOnce();
+    void reportPlan();
+    void reportTruth();
+
+    OnboardOptions options_;
+    Field field_;
+    planning::CoveragePlan plan_;
+    std::unique_ptr<sim::SimRig> rig_;
+    std::unique_ptr<autonomy::Autonomy> autonomy_;
+    comms::vehicle::RobotEndpoint endpoint_;
+    TelemetryPublisher telemetry_;
+    QTimer timer_;
+    QElapsedTimer wall_;
+    autonomy::DriveCommand command_;
+    double lastPlanReport_s_ = -1e9;
+    double lastTickWall_s_ = 0.0;
+    double simBudget_s_ = 0.0;     ///< simulated time owed to the wall clock
+    double missionStart_s_ = -1.0; ///< simulated time the mission started (left armed)
+    double doneAt_s_ = -1.0;       ///< wall time the trial ended
+    int truthReports_ = 0;
+};
+
+} // namespace parkbot::onboard

@@ -1,0 +1,161 @@
+// The real parkbot-onboard --sim process against a station made of the real comms classes
+// (MavlinkLink over UDP, VehicleDirectory/VehicleSession): the robot plans, reports its plan
+// digest, is armed and started over MAVLink, runs the whole paper-field mission with its
+// camera, and reports detections, pickups and the simulation truth.
+#include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/mavlink/messages_common.hpp"
+#include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/comms/vehicle/vehicle_directory.hpp"
+#include "parkbot/comms/vehicle/vehicle_session.hpp"
+#include "parkbot/field/field_io.hpp"
+#include "parkbot/planning/coverage_planner.hpp"
+#include "test_data.hpp"
+
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUdpSocket>
+
+using namespace parkbot;
+using namespace parkbot::comms;
+namespace msg = parkbot::comms::mavlink::msg;
+
+namespace {
+
+quint16 freeUdpPort()
+{
+    QUdpSocket s;
+    s.bind(QHostAddress::LocalHost, 0);
+    return s.localPort();
+}
+
+struct Seen {
+    int globalPositions = 0, gpsRaw = 0, verdicts = 0, detections = 0, pickups = 0, truths = 0;
+    std::optional<msg::ParkbotPlanDigest> digest;
+    std::optional<msg::ParkbotSimTruth> truth;
+    QStringList texts;
+};
+
+} // namespace
+
+class TestOnboardSim : public QObject {
+    Q_OBJECT
+private slots:
+    void wholeMissionOverMavlink();
+    void badCommandLinesAreRefused();
+};
+
+void TestOnboardSim::wholeMissionOverMavlink()
+{
+    const QString field = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    const quint16 port = freeUdpPort();
+    link::MavlinkLink station(QStringLiteral("udp://:%1").arg(port), vehicle::kStationSysid, vehicle::kStationCompid);
+    vehicle::VehicleDirectory directory(station);
+    Seen seen;
+    QObject::connect(&directory, &vehicle::VehicleDirectory::vehicleAppeared, [&seen](vehicle::VehicleSession* v) {
+        QObject::connect(v, &vehicle::VehicleSession::frameFromVehicle, [&seen](const mavlink::Frame& f) {
+            if (mavlink::decode<msg::GlobalPositionInt>(f))
+                ++seen.globalPositions;
+            else if (mavlink::decode<msg::GpsRawInt>(f))
+                ++seen.gpsRaw;
+            else if (mavlink::decode<msg::ParkbotFrameClassification>(f))
+                ++seen.verdicts;
+            else if (mavlink::decode<msg::ParkbotDetection>(f))
+                ++seen.detections;
+            else if (mavlink::decode<msg::ParkbotPickupResult>(f))
+                ++seen.pickups;
+            else if (auto d = mavlink::decode<msg::ParkbotPlanDigest>(f))
+                seen.digest = d;
+            else if (auto t = mavlink::decode<msg::ParkbotSimTruth>(f)) {
+                seen.truth = t;
+                ++seen.truths;
+            }
+        });
+        QObject::connect(v, &vehicle::VehicleSession::statusText,
+                         [&seen](std::uint8_t, const QString& text) { seen.texts << text; });
+    });
+    QSignalSpy appeared(&directory, &vehicle::VehicleDirectory::vehicleAppeared);
+    station.start();
+    directory.start();
+
+    QProcess robot;
+    robot.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    robot.start(test::binary(QStringLiteral("parkbot-onboard")),
+                {QStringLiteral("--sim"), QStringLiteral("--field"), field, QStringLiteral("--trash"), QStringLiteral("6"),
+                 QStringLiteral("--distractors"), QStringLiteral("0"), QStringLiteral("--seed"), QStringLiteral("4"),
+                 QStringLiteral("--speed-up"), QStringLiteral("0"), QStringLiteral("--exit-when-done"),
+                 QStringLiteral("--link"), QStringLiteral("udp://127.0.0.1:%1").arg(port)});
+    QVERIFY(robot.waitForStarted(5000));
+    QTRY_VERIFY2_WITH_TIMEOUT(directory.vehicle(vehicle::kRobotSysid) != nullptr, "no heartbeat from parkbot-onboard",
+                              10000);
+    QCOMPARE(appeared.count(), 1);
+    vehicle::VehicleSession* v = directory.vehicle(vehicle::kRobotSysid);
+    QTest::qWait(1500); // let the station's heartbeat reach the robot before the commands
+
+    // The station plans the same field and compares digests before it starts the robot.
+    const auto loaded = loadFieldFile(field.toStdString());
+    const std::string ours = planning::planCoverage(loaded.fields.at(0), {}).report.digest;
+    QTRY_VERIFY_WITH_TIMEOUT(seen.digest.has_value(), 5000);
+    const std::string theirs(reinterpret_cast<const char*>(seen.digest->digest.data()), ours.size());
+    QCOMPARE(theirs, ours);
+
+    std::optional<vehicle::CommandOutcome> armed, started;
+    v->arm(true, [&](const vehicle::CommandOutcome& o) { armed = o; });
+    QTRY_VERIFY_WITH_TIMEOUT(armed.has_value(), 5000);
+    QVERIFY2(armed->success(), qPrintable(armed->describe()));
+    v->startMission([&](const vehicle::CommandOutcome& o) { started = o; });
+    QTRY_VERIFY_WITH_TIMEOUT(started.has_value(), 5000);
+    QVERIFY2(started->success(), qPrintable(started->describe()));
+    // Starting twice is refused with a reason, not executed.
+    std::optional<vehicle::CommandOutcome> again;
+    v->startMission([&](const vehicle::CommandOutcome& o) { again = o; });
+    QTRY_VERIFY_WITH_TIMEOUT(again.has_value(), 5000);
+    QCOMPARE(again->result, vehicle::MavResult::Denied);
+
+    // Wait with the event loop running: the station must keep its heartbeat and link going.
+    QSignalSpy finished(&robot, &QProcess::finished);
+    QVERIFY2(finished.wait(240000), "the simulated mission did not finish in 240 s");
+    QCOMPARE(robot.exitStatus(), QProcess::NormalExit);
+    QCoreApplication::processEvents();
+    QTest::qWait(200);
+    for (const QString& text : seen.texts.mid(std::max<qsizetype>(0, seen.texts.size() - 12)))
+        qInfo("robot said: %s", qPrintable(text));
+    QCOMPARE(robot.exitCode(), 0);
+
+    qInfo("received: %d GLOBAL_POSITION_INT, %d GPS_RAW_INT, %d frame verdicts, %d detections, %d pickups, %d truth",
+          seen.globalPositions, seen.gpsRaw, seen.verdicts, seen.detections, seen.pickups, seen.truths);
+    QVERIFY(seen.truth.has_value());
+    qInfo("truth: %d of %d picked, %d driven over", seen.truth->items_collected, seen.truth->items_total,
+          seen.truth->items_driven_over);
+    QCOMPARE(int(seen.truth->items_total), 6);
+    QVERIFY(seen.truth->items_driven_over >= 5);
+    QVERIFY(seen.globalPositions > 10);
+    QVERIFY(seen.verdicts > 1000);
+    QCOMPARE(seen.detections, seen.pickups);
+    QVERIFY(seen.texts.join(QLatin1Char('\n')).contains(QStringLiteral("done: coverage complete")));
+}
+
+void TestOnboardSim::badCommandLinesAreRefused()
+{
+    QProcess p;
+    p.start(test::binary(QStringLiteral("parkbot-onboard")), {QStringLiteral("--sim")});
+    QVERIFY(p.waitForFinished(10000));
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY(p.readAllStandardError().contains("--sim needs --field FIELD"));
+
+    p.start(test::binary(QStringLiteral("parkbot-onboard")),
+            {QStringLiteral("--sim"), QStringLiteral("--field"), test::sharedData(QStringLiteral("fields/f2c-strips.geojson"))});
+    QVERIFY(p.waitForFinished(10000));
+    QCOMPARE(p.exitCode(), 1);
+    QVERIFY(p.readAllStandardError().contains("not closed"));
+
+    p.start(test::binary(QStringLiteral("parkbot-onboard")), {QStringLiteral("--sim"), QStringLiteral("--field"),
+                                                             QStringLiteral("x.geojson"), QStringLiteral("--speed-up"),
+                                                             QStringLiteral("fast")});
+    QVERIFY(p.waitForFinished(10000));
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY(p.readAllStandardError().contains("--speed-up fast"));
+}
+
+QTEST_GUILESS_MAIN(TestOnboardSim)
+#include "test_onboard_sim.moc"
