@@ -57,6 +57,15 @@ bool DiagonalMoves::triangleClear(Point2 p0, Point2 p1, Point2 p2) const
     return true;
 }
 
+bool DiagonalMoves::inside(Point2 p) const
+{
+    bool in = false;
+    for (const Edge& e : edges_)
+        if ((e.a.y > p.y) != (e.b.y > p.y) && p.x < e.a.x + (p.y - e.a.y) * (e.b.x - e.a.x) / (e.b.y - e.a.y))
+            in = !in;
+    return in;
+}
+
 bool DiagonalMoves::allowed(std::int32_t fromCell, std::int32_t toCell) const
 {
     const int i0 = fromCell % grid_.nx, j0 = fromCell / grid_.nx;
@@ -71,7 +80,12 @@ bool DiagonalMoves::allowed(std::int32_t fromCell, std::int32_t toCell) const
     // beside P; the one in cell (i0, j1) likewise on the other side of the diagonal.
     const Point2 fromCorner1{P.x, P.y - sv * d}, toCorner1{P.x + su * d, P.y};
     const Point2 fromCorner2{P.x - su * d, P.y}, toCorner2{P.x, P.y + sv * d};
-    return triangleClear(P, fromCorner1, toCorner1) && triangleClear(P, fromCorner2, toCorner2);
+    // A triangle no edge meets lies wholly inside or wholly outside free space: outside
+    // where the region's boundary runs along both of its legs (a reflex corner at P).
+    auto clearInside = [&](Point2 a, Point2 b, Point2 c) {
+        return triangleClear(a, b, c) && inside((1.0 / 3.0) * (a + b + c));
+    };
+    return clearInside(P, fromCorner1, toCorner1) && clearInside(P, fromCorner2, toCorner2);
 }
 
 } // namespace parkbot::planning::detail

@@ -1,8 +1,9 @@
 #pragma once
 // Internal: may the detection zone square move diagonally between two free cells that
 // share only a corner? The square sweeps the two cells and two right triangles in the
-// blocked cells beside the corner; the move is allowed when neither triangle meets the
-// free region's edges (they touch the free cells, so they are then inside it).
+// cells beside the corner; the move is allowed when neither triangle meets the free
+// region's edges and each lies inside it (one point test: a triangle no edge meets is
+// wholly inside or wholly outside, e.g. where the boundary runs along both its legs).
 
 #include "parkbot/planning/coverage_grid.hpp"
 
@@ -21,6 +22,8 @@ public:
     bool triangleClear(Point2 p0, Point2 p1, Point2 p2) const;
 
 private:
+    /// Even-odd test of a point (grid frame metres) against the region's rings.
+    bool inside(Point2 p) const;
     struct Edge {
         Point2 a, b; // grid frame (u, v), metres
     };

@@ -19,9 +19,10 @@ struct Unit {
     UnitType type = UnitType::Single;
 };
 
-// Directions: 0 east (+u), 1 north (+v), 2 west, 3 south.
-inline constexpr int kDi[4] = {1, 0, -1, 0};
-inline constexpr int kDj[4] = {0, 1, 0, -1};
+// Directions: 0 east (+u), 1 north (+v), 2 west, 3 south; on cycles also the diagonals
+// 4 north-east, 5 north-west, 6 south-west, 7 south-east (a single cell spliced in).
+inline constexpr int kDi[8] = {1, 0, -1, 0, 1, -1, -1, 1};
+inline constexpr int kDj[8] = {0, 1, 0, -1, 1, 1, -1, -1};
 
 class TourBuilder {
 public:
@@ -51,6 +52,7 @@ private:
     bool tryLink(std::int32_t id, int dir);
     void buildScanForest();
     void buildSpiralForest(std::int32_t startUnit);
+    void spliceSingles();
     /// Cycle neighbour in slot 0 or 1 of dense cell c (-1 when c is on no cycle yet).
     std::int32_t nbCell(std::int32_t c, int slot) const
     {
@@ -58,20 +60,22 @@ private:
         if (!(v & kNbValid))
             return -1;
         const std::int32_t gc = gridOf_[static_cast<std::size_t>(c)];
-        const int dir = (v >> (2 * slot)) & 3;
+        const int dir = (v >> (3 * slot)) & 7;
         return dense(gc % g_.nx + kDi[dir], gc / g_.nx + kDj[dir]);
     }
-    /// Direction (0 east, 1 north, 2 west, 3 south) from dense cell a to its 4-neighbour b.
+    /// Direction (kDi, kDj) from dense cell a to its 8-neighbour b.
     int dirTo(std::int32_t a, std::int32_t b) const
     {
         const std::int32_t ga = gridOf_[static_cast<std::size_t>(a)], gb = gridOf_[static_cast<std::size_t>(b)];
         const int di = gb % g_.nx - ga % g_.nx, dj = gb / g_.nx - ga / g_.nx;
+        if (di != 0 && dj != 0)
+            return di == 1 ? (dj == 1 ? 4 : 7) : (dj == 1 ? 5 : 6);
         return di == 1 ? 0 : dj == 1 ? 1 : di == -1 ? 2 : 3;
     }
     void setNb(std::int32_t c, std::int32_t n0, std::int32_t n1)
     {
         auto& v = nb_[static_cast<std::size_t>(c)];
-        v = static_cast<std::uint8_t>((v & kNbHasChild) | kNbValid | dirTo(c, n0) | (dirTo(c, n1) << 2));
+        v = static_cast<std::uint8_t>((v & kNbHasChild) | kNbValid | dirTo(c, n0) | (dirTo(c, n1) << 3));
     }
     std::int32_t nextOnCycle(std::int32_t cur, std::int32_t prev) const
     {
@@ -92,7 +96,7 @@ private:
     std::vector<std::int32_t> gridOf_; // dense index -> grid index
     std::vector<std::int32_t> unitOf_; // dense index -> unit id
     std::vector<Unit> units_;
-    // Per dense cell: the directions of its two cycle neighbours (2 bits each), packed in
+    // Per dense cell: the directions of its two cycle neighbours (3 bits each), packed in
     // one byte so that millions of cells fit in little memory.
     static constexpr std::uint8_t kNbValid = 0x80;    // on a cycle
     static constexpr std::uint8_t kNbHasChild = 0x40; // excursions leave from this cell

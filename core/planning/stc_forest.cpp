@@ -283,6 +283,58 @@ void TourBuilder::buildScanForest()
     }
 }
 
+void TourBuilder::spliceSingles()
+{
+    // A single cell beside a cycle edge p-q, orthogonally next to q and diagonally next to p,
+    // joins that cycle as p-s-q when the square may move diagonally between s and p: no
+    // revisit, and at a lane's end where the two rows end one column apart (or at a corner)
+    // no extra turn. Otherwise the single would be an excursion, out and back (a revisit
+    // and one to three turns). Of the candidate edges adding at most kMaxAddedTurns the one
+    // adding the fewest wins (ties: the first found); splices only in the order of units,
+    // so the result is deterministic. (Accepting three added turns too was measured worse
+    // on the paper field, 93 against 86 turns, as an excursion along a lane is cheaper.)
+    constexpr int kMaxAddedTurns = 2;
+    if (!diagonalOk_)
+        return;
+    auto other = [&](std::int32_t c, std::int32_t n) {
+        const std::int32_t n0 = nbCell(c, 0);
+        return n0 == n ? nbCell(c, 1) : n0;
+    };
+    auto turn = [&](std::int32_t a, std::int32_t b, std::int32_t c) { return dirTo(a, b) != dirTo(b, c) ? 1 : 0; };
+    for (const Unit& u : units_) {
+        if (u.type != UnitType::Single)
+            continue;
+        const std::int32_t s = dense(u.anchorI, u.anchorJ);
+        std::int32_t bestP = -1, bestQ = -1;
+        int bestDelta = kMaxAddedTurns + 1;
+        for (int o = 0; o < 4; ++o) {
+            const std::int32_t q = dense(u.anchorI + kDi[o], u.anchorJ + kDj[o]);
+            if (q < 0 || nbCell(q, 0) < 0)
+                continue;
+            for (int slot = 0; slot < 2; ++slot) {
+                const std::int32_t p = nbCell(q, slot);
+                const std::int32_t gp = gridOf_[static_cast<std::size_t>(p)];
+                const int di = gp % g_.nx - u.anchorI, dj = gp / g_.nx - u.anchorJ;
+                if (di * di != 1 || dj * dj != 1)
+                    continue;
+                const std::int32_t a = other(p, q), b = other(q, p);
+                const int delta = turn(a, p, s) + turn(p, s, q) + turn(s, q, b) - turn(a, p, q) - turn(p, q, b);
+                if (delta >= bestDelta ||
+                    !diagonalOk_(gp, gridOf_[static_cast<std::size_t>(s)]))
+                    continue;
+                bestDelta = delta;
+                bestP = p;
+                bestQ = q;
+            }
+        }
+        if (bestP < 0)
+            continue;
+        replaceNb(bestP, bestQ, s);
+        replaceNb(bestQ, bestP, s);
+        setNb(s, bestP, bestQ);
+    }
+}
+
 void TourBuilder::buildSpiralForest(std::int32_t startUnit)
 {
     // Depth-first over units, trying right, straight, left of the way in (the order of

@@ -23,6 +23,7 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
         buildScanForest();
     else
         buildSpiralForest(unitOf_[static_cast<std::size_t>(s)]);
+    spliceSingles();
     // The cycles now hold the forest; units, union-find and unit labels are done with.
     for (auto* v : {&unitOf_, &uf_}) {
         v->clear();

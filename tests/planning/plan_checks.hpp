@@ -12,8 +12,10 @@ namespace parkbot::test {
 
 /// Scan-STC turns per turn of the boustrophedon row-run reference that the tests accept.
 /// The target is 1.3; the planner does not reach it yet on irregular fields
-/// (docs/planning.md, "Turns"), so this guards only against getting worse than measured.
-inline constexpr double kTurnRatioGuard = 3.0;
+/// (docs/planning.md, "Turns"), so this guards only against getting worse than measured:
+/// at most 1.95 on the shared lawn-like fields and the random lawns (was 2.2 before single
+/// cells were spliced into the lanes' cycles by diagonal moves).
+inline constexpr double kTurnRatioGuard = 2.0;
 
 /// Coverage >= 99.5 % of free cells (of all of them: unreachable cells count against it),
 /// no invalid segment, a closed path of 4-neighbour moves, and the independent checker's

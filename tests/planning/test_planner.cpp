@@ -52,6 +52,8 @@ private slots:
     void rasteriseCountsMatchArea();
     void regressionGridSuggestionReallyFits();
     void regressionDiagonalPinchIsJoined();
+    void staggeredLaneEndSplicesSingle();
+    void regressionNoDiagonalAcrossReflexCorner();
     void transitThroughSlantedCorridor();
     void regressionDefaultStartInLargestPart();
 };
@@ -331,6 +333,35 @@ void TestPlanner::regressionDiagonalPinchIsJoined()
     QCOMPARE(plan.report.free_cells, std::size_t(72));
     QCOMPARE(plan.report.diagonal_links, std::size_t(1));
     QVERIFY(parkbot::test::checkPlanInvariants(f, plan, 1.0));
+}
+
+void TestPlanner::staggeredLaneEndSplicesSingle()
+{
+    // A 2-row lane whose upper row is one cell longer (a 45 degree end): the extra cell
+    // joins the lane's cycle by a diagonal move at the U-turn, so no excursion, no revisit
+    // and the turns of a plain lane: 3 (the one at the start is not counted) (before: an
+    // excursion, 1 revisit, 4 turns).
+    const Field f("stagger", LocalFrame(GeoPoint{37.3688, -122.0363, 0}), Ring{{0, 0}, {6, 0}, {6.6, 0.6}, {0, 0.6}},
+                  {});
+    const CoveragePlan plan = planCoverage(f, params(Pattern::Scan, 0.0));
+    QCOMPARE(plan.report.free_cells, std::size_t(41));
+    QVERIFY(parkbot::test::checkPlanInvariants(f, plan, 1.0));
+    QCOMPARE(plan.report.revisited_cells, std::size_t(0));
+    QCOMPARE(plan.report.excursions, std::size_t(0));
+    QCOMPARE(plan.report.turns, std::size_t(3));
+}
+
+void TestPlanner::regressionNoDiagonalAcrossReflexCorner()
+{
+    // Bug (found with the splice above): a diagonal move whose swept triangle lies in a
+    // blocked cell with the boundary along both its legs (a reflex corner) was allowed,
+    // though the triangle is outside the field. Upper row one cell longer, square corner.
+    const Field f("corner", LocalFrame(GeoPoint{37.3688, -122.0363, 0}),
+                  Ring{{0, 0}, {6, 0}, {6, 0.3}, {6.3, 0.3}, {6.3, 0.6}, {0, 0.6}}, {});
+    const CoveragePlan plan = planCoverage(f, params(Pattern::Scan, 0.0));
+    QCOMPARE(plan.report.free_cells, std::size_t(41));
+    QVERIFY(parkbot::test::checkPlanInvariants(f, plan, 1.0));
+    QCOMPARE(plan.report.invalid_segments, std::size_t(0));
 }
 
 void TestPlanner::transitThroughSlantedCorridor()
