@@ -35,9 +35,14 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     const QCommandLineOption maxTime(QStringLiteral("max-sim-time"),
                                      QStringLiteral("End the mission after this many simulated seconds from its start (default 7200)."),
                                      QStringLiteral("S"));
+    const QCommandLineOption corrections(
+        QStringLiteral("corrections"),
+        QStringLiteral("sim (default: the simulated base station) or link (RTCM relayed by the station; the fix is "
+                       "RTK fixed only while it flows, so keep --speed-up near 1)."),
+        QStringLiteral("SOURCE"));
     const QCommandLineOption exitDone(QStringLiteral("exit-when-done"),
                                       QStringLiteral("Quit 3 s after the mission is done and the truth is reported."));
-    parser.addOptions({help, version, sim, field, link, trash, distractors, seed, speedUp, localizer, maxTime, exitDone});
+    parser.addOptions({help, version, sim, field, link, trash, distractors, seed, speedUp, localizer, maxTime, corrections, exitDone});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -81,6 +86,14 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
             ok = false;
         }
         o.paperLocalizer = name == QStringLiteral("paper");
+    }
+    if (parser.isSet(corrections)) {
+        const QString source = parser.value(corrections);
+        if (source != QStringLiteral("sim") && source != QStringLiteral("link")) {
+            *error = QStringLiteral("--corrections %1: expected sim or link").arg(source);
+            ok = false;
+        }
+        o.correctionsFromLink = source == QStringLiteral("link");
     }
     if (!ok)
         return std::nullopt;

@@ -20,6 +20,9 @@ struct OnboardOptions {
     bool paperLocalizer = false;
     double maxSimTime_s = 7200; ///< the simulation ends here even if the mission has not
     bool exitWhenDone = false;  ///< quit a few seconds after the mission is done (for scripted trials)
+    /// Where the simulated receiver's corrections come from: the simulator's own base station, or
+    /// RTCM the station relays over the link (GPS_RTCM_DATA), as on the real robot.
+    bool correctionsFromLink = false;
 };
 
 /// Parses argv; on error returns nothing and sets *error (one line); on --help/--version sets *exitNow.

@@ -2,6 +2,7 @@
 
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/comms/gnss/rtcm3.hpp"
 #include "parkbot/perception/colour_classifier.hpp"
 
 #include <cmath>
@@ -26,6 +27,20 @@ msg::Heartbeat robotHeartbeat()
     return hb;
 }
 
+/// What a receiver accepts as a correction: a whole RTCM3 frame with a good CRC-24Q.
+bool isRtcm3Frame(const QByteArray& m)
+{
+    const auto* b = reinterpret_cast<const std::uint8_t*>(m.constData());
+    const auto n = static_cast<std::size_t>(m.size());
+    if (n < 6 || b[0] != 0xD3)
+        return false;
+    const std::size_t length = (std::size_t(b[1] & 0x03) << 8) | b[2];
+    if (n != length + 6)
+        return false;
+    const std::uint32_t crc = (std::uint32_t(b[n - 3]) << 16) | (std::uint32_t(b[n - 2]) << 8) | b[n - 1];
+    return gnss::crc24q({b, n - 3}) == crc;
+}
+
 sim::SimWorld makeWorld(const Field& field, const OnboardOptions& o)
 {
     sim::WorldParameters wp;
@@ -45,6 +60,7 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     , plan_(planning::planCoverage(field_, {}))
     , endpoint_(link, robotHeartbeat())
     , telemetry_(endpoint_, link, field_)
+    , rtcm_(link)
 {
     const auto& path = plan_.waypoints_local;
     sim::RigParameters rp;
@@ -56,6 +72,13 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
     autonomy_ = std::make_unique<autonomy::Autonomy>(field_, path, config,
                                                      std::make_unique<perception::ColourClassifier>(), *rig_);
+    if (options_.correctionsFromLink) {
+        rig_->setCorrections(false);
+        connect(&rtcm_, &comms::vehicle::RtcmReceiver::rtcm, this, [this](const QByteArray& message) {
+            if (isRtcm3Frame(message))
+                rig_->correctionsArrived();
+        });
+    }
     installMissionCommands(endpoint_.commands(),
                            [this](mission::Command c) { return autonomy_->command(rig_->now_s(), c); });
     timer_.setInterval(kTickInterval_ms);

@@ -10,6 +10,7 @@
 
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/vehicle/robot_endpoint.hpp"
+#include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
 #include "parkbot/sim/sim_rig.hpp"
 
@@ -46,6 +47,7 @@ private:
     std::unique_ptr<autonomy::Autonomy> autonomy_;
     comms::vehicle::RobotEndpoint endpoint_;
     TelemetryPublisher telemetry_;
+    comms::vehicle::RtcmReceiver rtcm_;
     QTimer timer_;
     QElapsedTimer wall_;
     autonomy::DriveCommand command_;

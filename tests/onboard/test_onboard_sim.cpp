@@ -5,6 +5,8 @@
 #include "parkbot/comms/link/mavlink_link.hpp"
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/comms/gnss/rtcm3.hpp"
+#include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/comms/vehicle/vehicle_directory.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
 #include "parkbot/field/field_io.hpp"
@@ -14,6 +16,7 @@
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 #include <QUdpSocket>
 
 using namespace parkbot;
@@ -42,6 +45,7 @@ class TestOnboardSim : public QObject {
     Q_OBJECT
 private slots:
     void wholeMissionOverMavlink();
+    void correctionsOverTheLinkDecideTheFix();
     void badCommandLinesAreRefused();
 };
 
@@ -133,6 +137,49 @@ void TestOnboardSim::wholeMissionOverMavlink()
     QVERIFY(seen.verdicts > 1000);
     QCOMPARE(seen.detections, seen.pickups);
     QVERIFY(seen.texts.join(QLatin1Char('\n')).contains(QStringLiteral("done: coverage complete")));
+}
+
+void TestOnboardSim::correctionsOverTheLinkDecideTheFix()
+{
+    // --corrections link: the simulated receiver is RTK fixed only while the station relays RTCM
+    // (GPS_RTCM_DATA), and drops to float a few seconds after the relay stops.
+    const quint16 port = freeUdpPort();
+    link::MavlinkLink station(QStringLiteral("udp://:%1").arg(port), vehicle::kStationSysid, vehicle::kStationCompid);
+    vehicle::VehicleDirectory directory(station);
+    vehicle::RtcmSender relay(station);
+    int lastFixType = -1;
+    QObject::connect(&directory, &vehicle::VehicleDirectory::vehicleAppeared, [&](vehicle::VehicleSession* v) {
+        QObject::connect(v, &vehicle::VehicleSession::gpsRaw,
+                         [&](const msg::GpsRawInt& g) { lastFixType = g.fix_type; });
+    });
+    station.start();
+    directory.start();
+    QProcess robot;
+    robot.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    robot.start(test::binary(QStringLiteral("parkbot-onboard")),
+                {QStringLiteral("--sim"), QStringLiteral("--field"),
+                 test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")), QStringLiteral("--corrections"),
+                 QStringLiteral("link"), QStringLiteral("--link"), QStringLiteral("udp://127.0.0.1:%1").arg(port)});
+    QVERIFY(robot.waitForStarted(5000));
+    QTRY_VERIFY_WITH_TIMEOUT(directory.vehicle(vehicle::kRobotSysid) != nullptr, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(lastFixType >= 0, 5000);
+    QVERIFY2(lastFixType < 5, qPrintable(QString::number(lastFixType))); // no corrections yet: no RTK
+
+    // A 1005 station message (any payload with the type in its first 12 bits), framed with CRC-24Q.
+    std::vector<std::uint8_t> payload(19, 0);
+    payload[0] = 0x3E;
+    payload[1] = 0xD0;
+    const std::string frame = gnss::rtcm3Frame(payload);
+    const QByteArray rtcm(frame.data(), static_cast<qsizetype>(frame.size()));
+    QTimer sender;
+    QObject::connect(&sender, &QTimer::timeout, [&] { relay.send(rtcm); });
+    sender.start(1000);
+    relay.send(rtcm);
+    QTRY_VERIFY2_WITH_TIMEOUT(lastFixType == 6, qPrintable(QString::number(lastFixType)), 12000); // RTK fixed
+    sender.stop();
+    QTRY_VERIFY2_WITH_TIMEOUT(lastFixType == 5, qPrintable(QString::number(lastFixType)), 12000); // float
+    robot.kill();
+    robot.waitForFinished(5000);
 }
 
 void TestOnboardSim::badCommandLinesAreRefused()

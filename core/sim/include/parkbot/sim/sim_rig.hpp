@@ -63,8 +63,10 @@ public:
     RigSamples step(double speed_mps, double yawRate_radps);
     /// The frame the camera takes now (call when RigSamples::frameDue; rendering is the costly part).
     cv::Mat renderFrame();
-    /// Stops the corrections (the relay went away) or resumes them.
+    /// Stops the rig's own base station (the relay went away) or resumes it.
     void setCorrections(bool flowing) { corrections_ = flowing; }
+    /// Corrections delivered from outside (RTCM relayed over the link) reach the receiver now.
+    void correctionsArrived() { gnss_.correctionsReceived(now_s()); }
     void addGnssOutage(GnssOutage o) { gnss_.addOutage(o); }
     void addGnssGlitch(GnssGlitch g) { gnss_.addGlitch(g); }
 
