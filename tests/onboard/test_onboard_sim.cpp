@@ -19,6 +19,8 @@
 #include <QTimer>
 #include <QUdpSocket>
 
+#include <map>
+
 using namespace parkbot;
 using namespace parkbot::comms;
 namespace msg = parkbot::comms::mavlink::msg;
@@ -46,6 +48,7 @@ class TestOnboardSim : public QObject {
 private slots:
     void wholeMissionOverMavlink();
     void correctionsOverTheLinkDecideTheFix();
+    void radioBudgetAtRealTime();
     void badCommandLinesAreRefused();
 };
 
@@ -180,6 +183,65 @@ void TestOnboardSim::correctionsOverTheLinkDecideTheFix()
     QTRY_VERIFY2_WITH_TIMEOUT(lastFixType == 5, qPrintable(QString::number(lastFixType)), 12000); // float
     robot.kill();
     robot.waitForFinished(5000);
+}
+
+void TestOnboardSim::radioBudgetAtRealTime()
+{
+    // What the robot sends at the default rates while it runs a mission in real time, per
+    // message, against a 57,600 baud radio's ~5 KB/s for both directions together.
+    const quint16 port = freeUdpPort();
+    link::MavlinkLink station(QStringLiteral("udp://:%1").arg(port), vehicle::kStationSysid, vehicle::kStationCompid);
+    vehicle::VehicleDirectory directory(station);
+    std::map<std::uint32_t, std::pair<int, std::size_t>> perId; // frames, bytes on the wire
+    bool counting = false;
+    QObject::connect(&directory, &vehicle::VehicleDirectory::vehicleAppeared, [&](vehicle::VehicleSession* v) {
+        QObject::connect(v, &vehicle::VehicleSession::frameFromVehicle, [&](const mavlink::Frame& f) {
+            if (!counting)
+                return;
+            auto& e = perId[f.msgid];
+            ++e.first;
+            e.second += mavlink::serialize(f).size();
+        });
+    });
+    station.start();
+    directory.start();
+    QProcess robot;
+    robot.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    robot.start(test::binary(QStringLiteral("parkbot-onboard")),
+                {QStringLiteral("--sim"), QStringLiteral("--field"),
+                 test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")), QStringLiteral("--seed"),
+                 QStringLiteral("2"), QStringLiteral("--link"), QStringLiteral("udp://127.0.0.1:%1").arg(port)});
+    QVERIFY(robot.waitForStarted(5000));
+    QTRY_VERIFY_WITH_TIMEOUT(directory.vehicle(vehicle::kRobotSysid) != nullptr, 10000);
+    vehicle::VehicleSession* v = directory.vehicle(vehicle::kRobotSysid);
+    QTest::qWait(1500);
+    std::optional<vehicle::CommandOutcome> armed, started;
+    v->arm(true, [&](const vehicle::CommandOutcome& o) { armed = o; });
+    QTRY_VERIFY_WITH_TIMEOUT(armed && armed->success(), 5000);
+    v->startMission([&](const vehicle::CommandOutcome& o) { started = o; });
+    QTRY_VERIFY_WITH_TIMEOUT(started && started->success(), 5000);
+    // custom_mode 2 = running (after the heading creep and the RTK hold-off)
+    QTRY_VERIFY_WITH_TIMEOUT(v->state().customMode == 2, 15000);
+    const link::LinkStats before = station.statistics();
+    counting = true;
+    const double window_s = 20.0;
+    QTest::qWait(static_cast<int>(window_s * 1000));
+    counting = false;
+    const link::LinkStats after = station.statistics();
+    robot.kill();
+    robot.waitForFinished(5000);
+
+    std::size_t robotBytes = 0;
+    for (const auto& [id, e] : perId) {
+        robotBytes += e.second;
+        qInfo("msgid %6u: %5.1f frames/s %7.1f B/s", id, e.first / window_s, double(e.second) / window_s);
+    }
+    const double in_Bps = double(after.bytesIn - before.bytesIn) / window_s;
+    const double out_Bps = double(after.bytesOut - before.bytesOut) / window_s;
+    qInfo("robot -> station %.0f B/s (frames %.0f B/s), station -> robot %.0f B/s, both %.0f B/s of ~5000", in_Bps,
+          double(robotBytes) / window_s, out_Bps, in_Bps + out_Bps);
+    QVERIFY(in_Bps > 100); // telemetry really flowed
+    QVERIFY2(in_Bps + out_Bps < 5000, qPrintable(QString::number(in_Bps + out_Bps)));
 }
 
 void TestOnboardSim::badCommandLinesAreRefused()
