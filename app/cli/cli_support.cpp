@@ -54,6 +54,27 @@ bool parseArgs(QCommandLineParser& parser, const QString& command, const QString
     return true;
 }
 
+int dispatchSubcommand(const QString& group, const QStringList& args, std::initializer_list<Subcommand> subcommands)
+{
+    const QString sub = args.value(0);
+    for (const Subcommand& s : subcommands)
+        if (sub == QLatin1String(s.name))
+            return s.run(args.mid(1));
+    if (sub.isEmpty() || sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
+        QTextStream out(stdout);
+        bool first = true;
+        for (const Subcommand& s : subcommands) {
+            out << (first ? "Usage: " : "       ") << s.usage << '\n';
+            first = false;
+        }
+        return sub.isEmpty() ? kExitUsage : kExitOk;
+    }
+    QStringList names;
+    for (const Subcommand& s : subcommands)
+        names << QLatin1String(s.name);
+    return fail(group, QStringLiteral("unknown subcommand '%1' (%2)").arg(sub, names.join(QStringLiteral(", "))), kExitUsage);
+}
+
 std::optional<GeoPoint> parseLatLon(const QString& text, QString* error)
 {
     const QStringList parts = text.split(QLatin1Char(','));

@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <initializer_list>
 #include <optional>
 
 namespace parkbot {
@@ -32,6 +33,16 @@ void progress(const QString& line);
 /// --help (prints, returns kExitOk in *exitCode) and usage errors (kExitUsage).
 /// Returns false when the caller must return *exitCode now.
 bool parseArgs(QCommandLineParser& parser, const QString& command, const QStringList& args, int* exitCode);
+
+/// One subcommand of a command group ("parkbot field check ..."): its name, usage line and body.
+struct Subcommand {
+    const char* name;
+    const char* usage; ///< e.g. "parkbot field check FIELD [--json]"
+    int (*run)(const QStringList& args);
+};
+/// Runs the subcommand args[0] names with the rest of args; prints the usage lines for no
+/// subcommand (kExitUsage) or --help (kExitOk), and fails for an unknown one.
+int dispatchSubcommand(const QString& group, const QStringList& args, std::initializer_list<Subcommand> subcommands);
 
 /// "LAT,LON" in degrees -> GeoPoint; nullopt (with message) when malformed or out of range.
 std::optional<GeoPoint> parseLatLon(const QString& text, QString* error);

@@ -164,17 +164,9 @@ int convert(const QStringList& args)
 
 int fieldCommand(const QStringList& args)
 {
-    const QString sub = args.value(0);
-    if (sub == QLatin1String("check"))
-        return check(args.mid(1));
-    if (sub == QLatin1String("convert"))
-        return convert(args.mid(1));
-    if (sub.isEmpty() || sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        QTextStream(stdout) << "Usage: parkbot field check FIELD [--local-origin LAT,LON] [--json]\n"
-                               "       parkbot field convert FIELD OUT [--format geojson|kml|openmower]\n";
-        return sub.isEmpty() ? kExitUsage : kExitOk;
-    }
-    return fail(QStringLiteral("field"), QStringLiteral("unknown subcommand '%1' (check, convert)").arg(sub), kExitUsage);
+    return dispatchSubcommand(QStringLiteral("field"), args,
+                              {{"check", "parkbot field check FIELD [--local-origin LAT,LON] [--json]", check},
+                               {"convert", "parkbot field convert FIELD OUT [--format geojson|kml|openmower]", convert}});
 }
 
 const CommandRegistration registration("field", fieldCommand);

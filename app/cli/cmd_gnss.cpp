@@ -78,14 +78,8 @@ int decode(const QStringList& args)
 
 int gnssCommand(const QStringList& args)
 {
-    const QString sub = args.value(0);
-    if (sub == QLatin1String("decode"))
-        return decode(args.mid(1));
-    if (sub.isEmpty() || sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        QTextStream(stdout) << "Usage: parkbot gnss decode FILE   (JSON lines, one per epoch)\n";
-        return sub.isEmpty() ? kExitUsage : kExitOk;
-    }
-    return fail(QStringLiteral("gnss"), QStringLiteral("unknown subcommand '%1' (decode)").arg(sub), kExitUsage);
+    return dispatchSubcommand(QStringLiteral("gnss"), args,
+                              {{"decode", "parkbot gnss decode FILE   (JSON lines, one per epoch)", decode}});
 }
 
 const CommandRegistration registration("gnss", gnssCommand);

@@ -122,14 +122,8 @@ int decodeCommand(const QStringList& args)
 
 int mavlinkCommand(const QStringList& args)
 {
-    const QString sub = args.value(0);
-    if (sub == QLatin1String("decode"))
-        return decodeCommand(args.mid(1));
-    if (sub.isEmpty() || sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        QTextStream(stdout) << "Usage: parkbot mavlink decode FILE [--tlog] [--json] [--frames]\n";
-        return sub.isEmpty() ? kExitUsage : kExitOk;
-    }
-    return fail(QStringLiteral("mavlink"), QStringLiteral("unknown subcommand '%1' (decode)").arg(sub), kExitUsage);
+    return dispatchSubcommand(QStringLiteral("mavlink"), args,
+                              {{"decode", "parkbot mavlink decode FILE [--tlog] [--json] [--frames]", decodeCommand}});
 }
 
 const CommandRegistration registration("mavlink", mavlinkCommand);

@@ -46,14 +46,7 @@ int stats(const QStringList& args)
 
 int rtcmCommand(const QStringList& args)
 {
-    const QString sub = args.value(0);
-    if (sub == QLatin1String("stats"))
-        return stats(args.mid(1));
-    if (sub.isEmpty() || sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        QTextStream(stdout) << "Usage: parkbot rtcm stats FILE [--json]\n";
-        return sub.isEmpty() ? kExitUsage : kExitOk;
-    }
-    return fail(QStringLiteral("rtcm"), QStringLiteral("unknown subcommand '%1' (stats)").arg(sub), kExitUsage);
+    return dispatchSubcommand(QStringLiteral("rtcm"), args, {{"stats", "parkbot rtcm stats FILE [--json]", stats}});
 }
 
 const CommandRegistration registration("rtcm", rtcmCommand);
