@@ -1,5 +1,6 @@
 #include "parkbot/sim/sim_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace parkbot::sim {
@@ -16,11 +17,11 @@ SimRig::SimRig(const SimWorld& world, const RigParameters& parameters, Point2 st
 {
 }
 
-bool SimRig::patchCovers(const RobotTruth& pose, Point2 p) const
+bool SimRig::patchCovers(const RobotTruth& pose, Point2 p, double margin_m) const
 {
     const Point2 d = p - camera_.patchCentre_m(pose);
     const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-    const double half = 0.5 * p_.camera.patchSize_m;
+    const double half = 0.5 * p_.camera.patchSize_m + margin_m;
     return std::abs(c * d.x + s * d.y) <= half && std::abs(-s * d.x + c * d.y) <= half;
 }
 
@@ -55,7 +56,9 @@ void SimRig::noteDetection(double)
 {
     bool any = false;
     for (const WorldItem& item : world_.items())
-        if (isTrash(item.kind) && !item.pickedUp && patchCovers(robot_.truth(), item.position_m)) {
+        // Any part of the item in view counts: the camera saw it, even if its centre had left.
+        if (isTrash(item.kind) && !item.pickedUp &&
+            patchCovers(robot_.truth(), item.position_m, 0.5 * std::max(item.length_m, item.width_m))) {
             detected_.insert(item.id);
             any = true;
         }
@@ -94,9 +97,12 @@ TrialScore SimRig::score() const
     s.drivenOver = static_cast<int>(drivenOver_.size());
     for (int id : detected_)
         s.detected += drivenOver_.count(id) ? 1 : 0;
-    for (const WorldItem& item : world_.items())
-        if (isTrash(item.kind) && item.pickedUp)
-            ++s.picked;
+    for (const WorldItem& item : world_.items()) {
+        if (!isTrash(item.kind) || !item.pickedUp)
+            continue;
+        ++s.picked;
+        s.pickedOfDetected += detected_.count(item.id) && drivenOver_.count(item.id) ? 1 : 0;
+    }
     s.distractorsPicked = distractorsPicked_;
     s.falseDetections = falseDetections_;
     return s;

@@ -1,4 +1,5 @@
 // The real `parkbot` executable: field check / convert, help, errors (DESIGN.md §8).
+#include "process_run.hpp"
 #include "test_data.hpp"
 
 #include <QJsonArray>
@@ -10,26 +11,8 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run runParkbot(const QStringList& args)
-{
-    QProcess p;
-    p.start(parkbot::test::binary(QStringLiteral("parkbot")), args);
-    Run r;
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using parkbot::test::runParkbot;
+using Run = parkbot::test::ProcessResult;
 
 } // namespace
 
@@ -48,12 +31,12 @@ private slots:
 void TestCliField::helpListsEveryCommand()
 {
     const Run r = runParkbot({QStringLiteral("--help")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     for (const char* cmd : {"field", "plan", "trial", "gnss", "rtcm", "ntrip", "mavlink", "trials", "classify",
                             "evaluate", "dataset", "train"})
         QVERIFY2(r.out.contains(QByteArray("\n  ") + cmd + ' '), cmd);
     const Run sub = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--help")});
-    QCOMPARE(sub.code, 0);
+    QCOMPARE(sub.exitCode, 0);
     QVERIFY(sub.out.contains("--local-origin"));
     QVERIFY(sub.out.contains("--json"));
 }
@@ -63,7 +46,7 @@ void TestCliField::checkPaperFieldJson()
     const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"),
                            parkbot::test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")),
                            QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QCOMPARE(r.out.count('\n'), 1); // exactly one JSON object on one line
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QVERIFY(std::abs(o[QStringLiteral("boundary_area_m2")].toDouble() - 44.79) < 0.01);
@@ -78,7 +61,7 @@ void TestCliField::malformedFieldFailsWithOneLine()
 {
     const QString strips = parkbot::test::sharedData(QStringLiteral("fields/f2c-strips.geojson"));
     const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), strips, QStringLiteral("--json")});
-    QCOMPARE(r.code, 1);
+    QCOMPARE(r.exitCode, 1);
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.contains("not closed"), r.err.constData());
     QVERIFY(r.err.contains(strips.toUtf8()));
@@ -89,7 +72,7 @@ void TestCliField::malformedFieldFailsWithOneLine()
              QStringLiteral("ring-not-closed"));
 
     const Run missing = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("/nonexistent/x.geojson")});
-    QCOMPARE(missing.code, 1);
+    QCOMPARE(missing.exitCode, 1);
     QVERIFY(missing.err.contains("/nonexistent/x.geojson: cannot open"));
 }
 
@@ -97,26 +80,26 @@ void TestCliField::localOriginOption()
 {
     const QString ring = parkbot::test::sharedData(QStringLiteral("fields/f2c-test_ring.json"));
     const Run refused = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring});
-    QCOMPARE(refused.code, 1);
+    QCOMPARE(refused.exitCode, 1);
     QVERIFY(refused.err.contains("--local-origin"));
     const Run ok = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring, QStringLiteral("--local-origin"),
                             QStringLiteral("52.0,5.0"), QStringLiteral("--json")});
-    QCOMPARE(ok.code, 0);
+    QCOMPARE(ok.exitCode, 0);
     const QJsonObject o = QJsonDocument::fromJson(ok.out).object();
     QVERIFY(std::abs(o[QStringLiteral("area_m2")].toDouble() - 36.0) < 1e-6);
     QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 1);
     const Run bad = runParkbot({QStringLiteral("field"), QStringLiteral("check"), ring, QStringLiteral("--local-origin"),
                              QStringLiteral("95,5")});
-    QCOMPARE(bad.code, 2);
+    QCOMPARE(bad.exitCode, 2);
     QVERIFY(bad.err.contains("'95,5' is not LAT,LON"));
 }
 
 void TestCliField::usageErrors()
 {
-    QCOMPARE(runParkbot({QStringLiteral("frobnicate")}).code, 2);
-    QCOMPARE(runParkbot({QStringLiteral("field"), QStringLiteral("check")}).code, 2);
+    QCOMPARE(runParkbot({QStringLiteral("frobnicate")}).exitCode, 2);
+    QCOMPARE(runParkbot({QStringLiteral("field"), QStringLiteral("check")}).exitCode, 2);
     const Run unknownOption = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--nope"), QStringLiteral("x")});
-    QCOMPARE(unknownOption.code, 2);
+    QCOMPARE(unknownOption.exitCode, 2);
     QVERIFY(unknownOption.err.contains("nope"));
 }
 
@@ -126,9 +109,9 @@ void TestCliField::convertThenCheck()
     const QString kml = dir.filePath(QStringLiteral("park.kml"));
     const Run c = runParkbot({QStringLiteral("field"), QStringLiteral("convert"),
                            parkbot::test::sharedData(QStringLiteral("fields/demo-park.geojson")), kml});
-    QCOMPARE(c.code, 0);
+    QCOMPARE(c.exitCode, 0);
     const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), kml, QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(o[QStringLiteral("obstacles")].toInt(), 4);
     QVERIFY(std::abs(o[QStringLiteral("area_m2")].toDouble() - 4166.78) < 0.01);
@@ -138,7 +121,7 @@ void TestCliField::regressionSubcommandHelpNamesTheSubcommand()
 {
     // The usage line used to name the program by its build path (./build/bin/parkbot).
     const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--help")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.startsWith("Usage: parkbot field check [options]"), r.out.left(80).constData());
 }
 

@@ -40,11 +40,15 @@ void TestAutonomyTrial::paperFieldTrial()
     qInfo("paper field, seed 1: finished %d in %.0f s; navigation %d/%d, detection %d/%d, pickup %d/%d, total %.0f%%; "
           "false detections %d; position RMS %.3f m, cross-track RMS %.3f m; worst outside %.3f m; %d frames classified",
           o.finished, o.duration_s, o.score.drivenOver, o.score.trash, o.score.detected, o.score.drivenOver,
-          o.score.picked, o.score.detected, 100 * o.score.total(), o.score.falseDetections, o.positionRms_m,
+          o.score.pickedOfDetected, o.score.detected, 100 * o.score.total(), o.score.falseDetections, o.positionRms_m,
           o.crossTrackRms_m, o.worstBodyOutside_m, o.frameVerdicts);
     QVERIFY(o.finished);
     QVERIFY(o.score.navigation() >= 0.8);
     QVERIFY(o.score.detection() >= 0.6);
+    // Rates are shares of the stage before (regression: picked litter the camera had not been
+    // credited with once made the pickup rate 7/6).
+    QVERIFY(o.score.pickedOfDetected <= o.score.detected && o.score.detected <= o.score.drivenOver);
+    QVERIFY(o.score.pickup() <= 1.0);
     QVERIFY(o.positionRms_m < 0.05);
     QVERIFY(o.worstBodyOutside_m <= 0.0);
     QCOMPARE(o.detections, o.pickupReports);

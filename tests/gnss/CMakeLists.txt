@@ -1,6 +1,6 @@
 # Tests of gnss (see tests/CMakeLists.txt).
 add_library(gnss_test_util STATIC gnss_test_util.cpp)
-target_link_libraries(gnss_test_util PUBLIC Qt6::Core)
+target_link_libraries(gnss_test_util PUBLIC Qt6::Core parkbot_testsupport)
 target_include_directories(gnss_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 parkbot_set_warnings(gnss_test_util)
 

@@ -2,31 +2,10 @@
 
 #include <QFile>
 #include <QJsonDocument>
-#include <QProcess>
 
 #include <array>
 
 namespace parkbot::test {
-
-ProcessResult runProcess(const QString& program, const QStringList& args, int timeout_ms, const QString& stdinFile)
-{
-    QProcess p;
-    if (!stdinFile.isEmpty())
-        p.setStandardInputFile(stdinFile);
-    p.start(program, args);
-    ProcessResult r;
-    if (!p.waitForStarted(5000))
-        return r;
-    r.finished = p.waitForFinished(timeout_ms);
-    if (!r.finished) {
-        p.kill();
-        p.waitForFinished(2000);
-    }
-    r.exitCode = p.exitCode();
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
 
 QByteArray readWholeFile(const QString& path)
 {

@@ -1,5 +1,7 @@
 #pragma once
-// Helpers shared by the gnss tests: run a built executable, read files and JSON lines.
+// Helpers shared by the gnss tests: read files and JSON lines, an independent RTCM 3 scanner.
+#include "process_run.hpp"
+
 #include <QByteArray>
 #include <QJsonObject>
 #include <QList>
@@ -9,15 +11,6 @@
 
 namespace parkbot::test {
 
-struct ProcessResult {
-    int exitCode = -1;
-    QByteArray out, err;
-    bool finished = false;
-};
-
-/// Runs program with args (stdin from stdinFile when given), waiting at most timeout_ms.
-ProcessResult runProcess(const QString& program, const QStringList& args, int timeout_ms = 20000,
-                         const QString& stdinFile = {});
 QByteArray readWholeFile(const QString& path);
 /// CRC-24Q with a lookup table, written apart from the library's bitwise one.
 quint32 crc24qTable(const unsigned char* p, qsizetype n);

@@ -11,6 +11,7 @@
 #include "parkbot/comms/mavlink/registry.hpp"
 #include "parkbot/comms/mavlink/signing.hpp"
 
+#include "process_run.hpp"
 #include "test_data.hpp"
 
 #include <QFile>
@@ -144,31 +145,14 @@ void checkNodeFrame(const nlohmann::json& line, bool expectSigned, SignatureVeri
         ++*sameBytes;
 }
 
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = parkbot::test::ProcessResult;
 
-/// Runs the real `parkbot` executable.
+/// Runs the real `parkbot` executable; a start failure or a timeout fails the test.
 Run runParkbot(const QStringList& args)
 {
-    QProcess p;
-    p.start(parkbot::test::binary(QStringLiteral("parkbot")), args);
-    Run r;
-    if (!p.waitForStarted(10000)) {
-        QTest::qFail("cannot start parkbot", __FILE__, __LINE__);
-        return r;
-    }
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        p.waitForFinished(2000);
-        QTest::qFail("parkbot timed out", __FILE__, __LINE__);
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
+    Run r = parkbot::test::runParkbot(args, 30000);
+    if (!r.finished)
+        QTest::qFail("parkbot did not start or timed out", __FILE__, __LINE__);
     return r;
 }
 
@@ -316,7 +300,7 @@ private slots:
         if (tlog)
             args << QStringLiteral("--tlog");
         const Run r = runParkbot(args);
-        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         const auto summary = jsonLines(r.out);
         QCOMPARE(summary.size(), std::size_t(1));
         for (const char* key : {"frames", "by_id", "crc_errors", "unknown_ids", "signed"})
@@ -327,7 +311,7 @@ private slots:
 
         // --frames: every known frame's fields as node-mavlink put them in, in order.
         const Run f = runParkbot(args << QStringLiteral("--frames"));
-        QCOMPARE(f.code, 0);
+        QCOMPARE(f.exitCode, 0);
         const auto lines = jsonLines(f.out);
         QFile values(dir.filePath(QStringLiteral("sample.jsonl")));
         QVERIFY(values.open(QIODevice::ReadOnly));
@@ -350,7 +334,7 @@ private slots:
     {
         QTemporaryDir dir;
         Run r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("decode"), dir.filePath(QStringLiteral("absent.tlog"))});
-        QCOMPARE(r.code, 1);
+        QCOMPARE(r.exitCode, 1);
         QVERIFY(r.out.isEmpty());
         QCOMPARE(r.err.count('\n'), 1);
         QVERIFY2(r.err.contains("absent.tlog") && r.err.contains("cannot be read"), r.err.constData());
@@ -360,20 +344,20 @@ private slots:
         text.write("no MAVLink in here\n");
         text.close();
         r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("decode"), text.fileName(), QStringLiteral("--json")});
-        QCOMPARE(r.code, 1);
+        QCOMPARE(r.exitCode, 1);
         QVERIFY(r.out.isEmpty());
         QVERIFY2(r.err.contains("notes.txt: no MAVLink frame in 19 bytes"), r.err.constData());
 
         r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("decode")});
-        QCOMPARE(r.code, 2);
+        QCOMPARE(r.exitCode, 2);
         r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("encode")});
-        QCOMPARE(r.code, 2);
+        QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("unknown subcommand 'encode'"));
         r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("decode"), QStringLiteral("--help")});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("--tlog") && r.out.contains("--frames"));
         r = runParkbot({QStringLiteral("mavlink"), QStringLiteral("--help")});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("mavlink decode FILE"));
         r = runParkbot({QStringLiteral("--help")});
         bool listed = false;

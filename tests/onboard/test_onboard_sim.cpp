@@ -132,8 +132,8 @@ void TestOnboardSim::wholeMissionOverMavlink()
     qInfo("received: %d GLOBAL_POSITION_INT, %d GPS_RAW_INT, %d frame verdicts, %d detections, %d pickups, %d truth",
           seen.globalPositions, seen.gpsRaw, seen.verdicts, seen.detections, seen.pickups, seen.truths);
     QVERIFY(seen.truth.has_value());
-    qInfo("truth: %d of %d picked, %d driven over", seen.truth->items_collected, seen.truth->items_total,
-          seen.truth->items_driven_over);
+    qInfo("truth at %.0f simulated s: %d of %d picked, %d driven over", double(seen.truth->time_usec) * 1e-6,
+          seen.truth->items_collected, seen.truth->items_total, seen.truth->items_driven_over);
     QCOMPARE(int(seen.truth->items_total), 6);
     QVERIFY(seen.truth->items_driven_over >= 5);
     QVERIFY(seen.globalPositions > 10);

@@ -1,5 +1,6 @@
 // The real `parkbot plan` executable (DESIGN.md §8): JSON keys, GeoJSON and PNG output,
 // determinism across processes, and each bad input as a one-line error with exit 1.
+#include "process_run.hpp"
 #include "test_data.hpp"
 
 #include <QFile>
@@ -12,27 +13,8 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run runParkbot(const QStringList& args)
-{
-    QProcess p;
-    p.start(parkbot::test::binary(QStringLiteral("parkbot")), args);
-    Run r;
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using parkbot::test::runParkbot;
+using Run = parkbot::test::ProcessResult;
 
 QJsonObject parseOne(const QByteArray& out)
 {
@@ -60,7 +42,7 @@ private slots:
 void TestCliPlan::helpNamesEveryOption()
 {
     const Run r = runParkbot({QStringLiteral("plan"), QStringLiteral("--help")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     for (const char* opt : {"--cell", "--pattern", "--angle", "--clearance", "--start", "--out", "--png", "--json"})
         QVERIFY2(r.out.contains(opt), opt);
 }
@@ -69,7 +51,7 @@ void TestCliPlan::paperFieldJsonHasContractKeys()
 {
     const QString field = parkbot::test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
     const Run r = runParkbot({QStringLiteral("plan"), field, QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = parseOne(r.out);
     QVERIFY2(!o.isEmpty(), r.out.constData());
     for (const char* key : {"free_cells", "covered_cells", "coverage", "area_coverage", "length_m", "lower_bound_m",
@@ -89,8 +71,8 @@ void TestCliPlan::sameDigestInTwoProcesses()
                            QStringLiteral("--angle"), QStringLiteral("20"), QStringLiteral("--json")};
     const Run a = runParkbot(args);
     const Run b = runParkbot(args);
-    QCOMPARE(a.code, 0);
-    QCOMPARE(b.code, 0);
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(b.exitCode, 0);
     QCOMPARE(parseOne(a.out).value(QStringLiteral("digest")), parseOne(b.out).value(QStringLiteral("digest")));
     QStringList scan = args;
     scan[3] = QStringLiteral("scan");
@@ -106,7 +88,7 @@ void TestCliPlan::outWritesGeoJsonAndPng()
     const QString png = dir.filePath(QStringLiteral("plan.png"));
     const Run r = runParkbot({QStringLiteral("plan"), field, QStringLiteral("--out"), out, QStringLiteral("--cells"),
                               QStringLiteral("--png"), png, QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject report = parseOne(r.out);
     QFile f(out);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -137,7 +119,7 @@ void TestCliPlan::startOption()
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("plan.geojson"));
     Run r = runParkbot({QStringLiteral("plan"), field, QStringLiteral("--out"), out, QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QFile f(out);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QJsonArray features = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("features")).toArray();
@@ -148,7 +130,7 @@ void TestCliPlan::startOption()
     const QString latLon = QString::number(mid[1].toDouble(), 'f', 9) + QLatin1Char(',') + QString::number(mid[0].toDouble(), 'f', 9);
     r = runParkbot({QStringLiteral("plan"), field, QStringLiteral("--start"), latLon, QStringLiteral("--out"), out,
                     QStringLiteral("--json")});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     f.close();
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QJsonArray again = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("features")).toArray()[0]
@@ -188,7 +170,7 @@ void TestCliPlan::badInput()
     QFETCH(int, code);
     QFETCH(QString, message);
     const Run r = runParkbot(QStringList{QStringLiteral("plan"), parkbot::test::sharedData(field), QStringLiteral("--json")} + extra);
-    QCOMPARE(r.code, code);
+    QCOMPARE(r.exitCode, code);
     QVERIFY(r.out.isEmpty());
     QCOMPARE(r.err.trimmed().count('\n'), 0); // one line
     QVERIFY2(r.err.startsWith("parkbot plan: "), r.err.constData());

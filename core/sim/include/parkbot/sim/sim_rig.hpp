@@ -45,12 +45,13 @@ struct TrialScore {
     int trash = 0;            ///< litter items in the world
     int drivenOver = 0;       ///< litter the camera's patch passed over
     int detected = 0;         ///< of those, with a detection while the patch was on it
-    int picked = 0;           ///< litter picked up
+    int picked = 0;           ///< litter picked up (all of it, for the total)
+    int pickedOfDetected = 0; ///< of the detected litter, picked up (for the pickup rate)
     int distractorsPicked = 0;
     int falseDetections = 0;  ///< detections with no litter in the patch
     double navigation() const { return trash ? double(drivenOver) / trash : 0.0; }
     double detection() const { return drivenOver ? double(detected) / drivenOver : 0.0; }
-    double pickup() const { return detected ? double(picked) / detected : 0.0; }
+    double pickup() const { return detected ? double(pickedOfDetected) / detected : 0.0; }
     double total() const { return trash ? double(picked) / trash : 0.0; }
 };
 
@@ -83,7 +84,8 @@ public:
     const GnssReceiverSim& receiver() const { return gnss_; }
 
 private:
-    bool patchCovers(const RobotTruth& pose, Point2 p) const;
+    /// True when p lies in the camera's patch, grown by margin_m on every side.
+    bool patchCovers(const RobotTruth& pose, Point2 p, double margin_m = 0.0) const;
 
     RigParameters p_;
     SimWorld world_;
