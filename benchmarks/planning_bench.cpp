@@ -1,7 +1,8 @@
 // Benchmarks of the coverage planner (planCoverage: grid, tree, tour, waypoints, the
 // independent check) on the paper field, the demo park and generated concave lawns of
 // 10 ha and 50 ha with 20 round holes, at 0.3 m cells, Scan-STC. Counters: free cells,
-// the planner's own plan_ms, and the process's peak resident memory so far (getrusage;
+// the planner's own plan_ms, turns per row-run reference turn (turn_ratio) and per turn of
+// a real boustrophedon walk (bous_ratio), and the process's peak resident memory so far (getrusage;
 // run one case alone with --benchmark_filter to read that case's peak).
 #include "random_field.hpp"
 
@@ -61,6 +62,7 @@ void runPlan(benchmark::State& state, const Field& field, Pattern pattern)
     state.counters["coverage"] = last.coverage;
     state.counters["length_ratio"] = last.length_m / last.lower_bound_m;
     state.counters["turn_ratio"] = static_cast<double>(last.turns) / static_cast<double>(last.reference_turns);
+    state.counters["bous_ratio"] = static_cast<double>(last.turns) / static_cast<double>(last.boustrophedon_turns);
     state.counters["invalid"] = static_cast<double>(last.invalid_segments);
     state.counters["peak_rss_MB"] = peakRss_MB();
 }

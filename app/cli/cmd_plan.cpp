@@ -42,6 +42,7 @@ QJsonObject reportJson(const PlanReport& r)
             {QStringLiteral("boundary_cells"), n(r.boundary_cells)},
             {QStringLiteral("reversals"), n(r.reversals)},
             {QStringLiteral("reference_turns"), n(r.reference_turns)},
+            {QStringLiteral("boustrophedon_turns"), n(r.boustrophedon_turns)},
             {QStringLiteral("revisited_cells"), n(r.revisited_cells)},
             {QStringLiteral("redundant_moves"), n(r.redundant_moves)},
             {QStringLiteral("redundancy"),

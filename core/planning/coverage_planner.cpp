@@ -2,6 +2,7 @@
 
 #include "parkbot/core/error.hpp"
 #include "parkbot/planning/path_checker.hpp"
+#include "boustrophedon_walk.hpp"
 #include "diagonal_moves.hpp"
 #include "stc_tour.hpp"
 #include "transit.hpp"
@@ -277,7 +278,7 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
                                               const std::function<bool(std::int32_t)>& isTarget) {
         return detail::findTransit(plan.freeRegion, g, pocket, isTarget);
     };
-    const detail::Tour tour =
+    detail::Tour tour =
         detail::buildTour(g, params.pattern == Pattern::Scan ? detail::TreePattern::Scan : detail::TreePattern::Spiral,
                           startCell, diagonalOk, transit, stats);
     const std::vector<std::int32_t>& steps = tour.steps;
@@ -325,6 +326,9 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     const auto t1 = std::chrono::steady_clock::now();
 
     plan.start = g.toLocal(uvOf(startCell));
+    // The waypoints hold the tour now; its steps (4 bytes a cell) go before the reference
+    // walk below needs its own memory (peak memory at 50 ha).
+    std::vector<std::int32_t>().swap(tour.steps);
     plan.waypoints_geo.reserve(plan.waypoints_local.size());
     for (Point2 p : plan.waypoints_local)
         plan.waypoints_geo.push_back(field.frame().toGeo2(p));
@@ -341,6 +345,7 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     std::size_t runs = 0;
     referenceCounts(g, runs, r.boundary_cells);
     r.reference_turns = runs > 0 ? 2 * (runs - 1) : 0;
+    r.boustrophedon_turns = detail::boustrophedonTurns(g);
     r.guarantee_m = static_cast<double>(freeCells + r.boundary_cells) * d;
     r.waypoints = plan.waypoints_local.size();
     r.estimated_time_s = r.length_m / params.speed_mps + static_cast<double>(r.turns) * params.turnTime_s;

@@ -2,9 +2,11 @@
 target_sources(parkbot_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/coverage_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stc_forest.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stc_merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stc_tour.cpp
   ${CMAKE_CURRENT_LIST_DIR}/diagonal_moves.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/boustrophedon_walk.cpp
   ${CMAKE_CURRENT_LIST_DIR}/coverage_planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_checker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plan_render.cpp

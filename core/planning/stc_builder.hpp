@@ -51,6 +51,11 @@ private:
     bool unite(std::int32_t a, std::int32_t b);
     bool tryLink(std::int32_t id, int dir);
     void buildScanForest();
+    /// Turns added (negative: removed) by swapping the cycle edges a-b, c-d for a-c, b-d.
+    int mergeDelta(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const;
+    /// Scan-STC after the east links: joins cycles across any facing parallel edges, the
+    /// merges adding the fewest turns first (stc_merge.cpp); units marked alone stay apart.
+    void mergeCyclesByTurns(const std::vector<std::uint8_t>& alone);
     void buildSpiralForest(std::int32_t startUnit);
     void spliceSingles();
     /// Cycle neighbour in slot 0 or 1 of dense cell c (-1 when c is on no cycle yet).

@@ -8,7 +8,9 @@
 //    two cycles across such a side (swap the two parallel edges for the two cross edges)
 //    keeps one cycle, so each tree becomes one Hamiltonian cycle of its cells. That is
 //    STC (Gabriely & Rimon) when every unit is a block; dominoes let lanes run into
-//    partial blocks instead of dropping them.
+//    partial blocks instead of dropping them. Scan-STC links the units along the lanes,
+//    then joins the lanes' cycles across any facing edges (also offset by one cell:
+//    diagonal moves) where that adds the fewest turns (stc_merge.cpp).
 // 3. Trees and singles are then linked by a breadth-first search over free cells: every
 //    cell 4-connected to the start is reached; each link is an excursion out and back.
 //    When that search runs dry, a diagonal move between two cells that only share a

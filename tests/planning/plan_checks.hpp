@@ -10,12 +10,17 @@
 
 namespace parkbot::test {
 
-/// Scan-STC turns per turn of the boustrophedon row-run reference that the tests accept.
-/// The issue's target is 1.3; the planner does not reach it yet on irregular fields
-/// (docs/planning.md, "Turns"), so this guards only against getting worse than measured:
-/// at most 1.95 on the shared lawn-like fields and the random lawns (was 2.2 before single
-/// cells were spliced into the lanes' cycles by diagonal moves).
-inline constexpr double kTurnRatioGuard = 2.0;
+/// Scan-STC turns per turn of the boustrophedon row-run reference (reference_turns) that
+/// the tests accept. The issue's target is 1.3; on irregular fields the planner does not
+/// reach it (docs/planning.md, "Turns"), so this guards against getting worse than
+/// measured: at most 1.45 on the shared lawn-like fields and the random lawns since the
+/// lanes' cycles are joined where that adds the fewest turns (was 1.95, and 2.2 before
+/// single cells were spliced into the lanes' cycles).
+inline constexpr double kTurnRatioGuard = 1.5;
+/// The issue's target ratio, checked against the turns of a real boustrophedon walk on the
+/// same grid (boustrophedon_turns) on every lawn-like field, and against reference_turns
+/// where it is met.
+inline constexpr double kIssueTurnRatio = 1.3;
 
 /// Coverage >= 99.5 % of free cells (of all of them: unreachable cells count against it),
 /// no invalid segment, a closed path of 4-neighbour moves, and the independent checker's

@@ -56,6 +56,8 @@ private slots:
     void regressionNoDiagonalAcrossReflexCorner();
     void transitThroughSlantedCorridor();
     void regressionDefaultStartInLargestPart();
+    void boustrophedonWalkCountsRealMoves();
+    void lanesJoinAlongSlantedBoundary();
 };
 
 void TestPlanner::alignedSquareHasExactCells()
@@ -150,11 +152,17 @@ void TestPlanner::randomLawnsNearLowerBound()
         const CoveragePlan plan = planCoverage(f, params(Pattern::Scan, 0.1));
         QVERIFY(parkbot::test::checkPlanInvariants(f, plan));
         const double ratio = plan.report.length_m / plan.report.lower_bound_m;
-        qInfo("random lawn %u: %zu cells, length ratio %.4f, turns %zu vs reference %zu", seed, plan.report.free_cells,
-              ratio, plan.report.turns, plan.report.reference_turns);
+        qInfo("random lawn %u: %zu cells, length ratio %.4f, turns %zu vs reference %zu, boustrophedon %zu", seed,
+              plan.report.free_cells, ratio, plan.report.turns, plan.report.reference_turns,
+              plan.report.boustrophedon_turns);
         QVERIFY2(ratio <= 1.05, qPrintable(QString("seed %1 ratio %2").arg(seed).arg(ratio)));
         QVERIFY2(plan.report.turns <= parkbot::test::kTurnRatioGuard * plan.report.reference_turns,
                  qPrintable(QString("seed %1: %2 turns vs %3").arg(seed).arg(plan.report.turns).arg(plan.report.reference_turns)));
+        QVERIFY2(plan.report.turns <= parkbot::test::kIssueTurnRatio * plan.report.boustrophedon_turns,
+                 qPrintable(QString("seed %1: %2 turns vs a real boustrophedon's %3")
+                                .arg(seed)
+                                .arg(plan.report.turns)
+                                .arg(plan.report.boustrophedon_turns)));
     }
 }
 
@@ -399,6 +407,39 @@ void TestPlanner::regressionDefaultStartInLargestPart()
     PlannerParams inLobe = params(Pattern::Scan, 0.1);
     inLobe.start = Point2{0.6, 0.6};
     QVERIFY(planCoverage(f, inLobe).report.covered_cells <= 9);
+}
+
+void TestPlanner::boustrophedonWalkCountsRealMoves()
+{
+    // The second reference walks the covered cells itself. On complete rows it equals the
+    // row-run reference: 16 rows, 2 (16 - 1) = 30.
+    const CoveragePlan full = planCoverage(rectangle(6.0, 4.8), params());
+    QCOMPARE(full.report.boustrophedon_turns, std::size_t(30));
+    QCOMPARE(full.report.reference_turns, std::size_t(30));
+    // Two rows, the upper one 2 cells shorter at the east end (10 and 8 cells): after the
+    // lower row the walk must go back 2 cells (a reversal), north, and west along the upper
+    // row: 3 turns, where the row-run reference counts 2.
+    const Field step("step", LocalFrame(GeoPoint{37.3688, -122.0363, 0}),
+                     Ring{{0, 0}, {3.0, 0}, {3.0, 0.3}, {2.4, 0.3}, {2.4, 0.6}, {0, 0.6}}, {});
+    const CoveragePlan plan = planCoverage(step, params());
+    QCOMPARE(plan.report.covered_cells, std::size_t(18));
+    QCOMPARE(plan.report.reference_turns, std::size_t(2));
+    QCOMPARE(plan.report.boustrophedon_turns, std::size_t(3));
+}
+
+void TestPlanner::lanesJoinAlongSlantedBoundary()
+{
+    // A 12 m x 6 m lawn whose west side slants (1.5 m over 6 m): the lanes' cycles are
+    // joined at their ends along the slant, diagonally where consecutive lanes end one
+    // column apart (before: a straight spine with a spike into every lane end beyond it).
+    // Measured 39 turns against a row-run reference of 2 (20 - 1) = 38 (was 63).
+    const Field f("slant", LocalFrame(GeoPoint{37.3688, -122.0363, 0}), Ring{{0, 0}, {12, 0}, {12, 6}, {1.5, 6}}, {});
+    const CoveragePlan plan = planCoverage(f, params());
+    QVERIFY(parkbot::test::checkPlanInvariants(f, plan, 1.0));
+    qInfo("slant: %zu turns, reference %zu, boustrophedon %zu, %zu excursions", plan.report.turns,
+          plan.report.reference_turns, plan.report.boustrophedon_turns, plan.report.excursions);
+    QVERIFY2(plan.report.turns <= parkbot::test::kIssueTurnRatio * plan.report.reference_turns,
+             qPrintable(QString("%1 turns vs %2").arg(plan.report.turns).arg(plan.report.reference_turns)));
 }
 
 int runPlannerTests(int argc, char** argv)

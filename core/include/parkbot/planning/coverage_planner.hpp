@@ -58,6 +58,8 @@ struct PlanReport {
     std::size_t turns = 0;             ///< heading changes (90 and 180 degrees; 45/135 at diagonal links)
     std::size_t reversals = 0;         ///< of those, 180 degree turns
     std::size_t reference_turns = 0;   ///< boustrophedon row runs on the same grid: 2 (runs - 1)
+    std::size_t boustrophedon_turns = 0; ///< turns of a real boustrophedon walk over the covered cells
+                                         ///< (4-connected moves between row runs; boustrophedon_walk.hpp)
     std::size_t invalid_segments = 0;  ///< from the independent checker (checkPath)
     std::size_t waypoints = 0;
     std::size_t revisited_cells = 0;   ///< covered cells passed more than once
