@@ -3,3 +3,5 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/comms.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/autonomy.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/localization.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/geofence.cmake)

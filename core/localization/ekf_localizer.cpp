@@ -35,7 +35,20 @@ EkfLocalizer::EkfLocalizer(const EkfParameters& parameters)
     requirePositive(p_.gateSigma, "gateSigma");
     requirePositive(p_.glitchResetAfter_s, "glitchResetAfter_s");
     requirePositive(p_.floorRtkFixed_m, "floorRtkFixed_m");
+    requirePositive(p_.odometryTrackWidth_m, "odometryTrackWidth_m");
+    requirePositive(p_.odometryYawRateNoise_radps, "odometryYawRateNoise_radps");
+    requirePositive(p_.odoYawScaleWalk, "odoYawScaleWalk");
+    requirePositive(p_.odoYawOffsetWalk_radpm, "odoYawOffsetWalk_radpm");
+    requirePositive(p_.initialOdoYawScaleSigma, "initialOdoYawScaleSigma");
+    requirePositive(p_.initialOdoYawOffsetSigma_radpm, "initialOdoYawOffsetSigma_radpm");
+    if (!(p_.gnssErrorCorrelation_s >= 0.0) || !(p_.gnssWhiteShare > 0.0 && p_.gnssWhiteShare <= 1.0))
+        throw Error("EKF parameters gnssErrorCorrelation_s = " + std::to_string(p_.gnssErrorCorrelation_s) +
+                    " must be >= 0 and gnssWhiteShare = " + std::to_string(p_.gnssWhiteShare) + " in (0, 1]");
+    if (!(p_.odometryYawRateTurnNoise >= 0.0))
+        throw Error("EKF parameter odometryYawRateTurnNoise = " + std::to_string(p_.odometryYawRateTurnNoise) +
+                    " must not be negative");
     x_(Scale) = 1.0;
+    x_(OdoYawScale) = 1.0;
     P_.setZero();
     P_(X, X) = P_(Y, Y) = 1e6;
     P_(Yaw, Yaw) = kPi * kPi;
@@ -43,6 +56,8 @@ EkfLocalizer::EkfLocalizer(const EkfParameters& parameters)
     P_(W, W) = 1.0;
     P_(Bias, Bias) = p_.initialBiasSigma_radps * p_.initialBiasSigma_radps;
     P_(Scale, Scale) = p_.initialScaleSigma * p_.initialScaleSigma;
+    P_(OdoYawScale, OdoYawScale) = p_.initialOdoYawScaleSigma * p_.initialOdoYawScaleSigma;
+    P_(OdoYawOffset, OdoYawOffset) = p_.initialOdoYawOffsetSigma_radpm * p_.initialOdoYawOffsetSigma_radpm;
 }
 
 void EkfLocalizer::predictTo(double t_s)
@@ -74,6 +89,15 @@ void EkfLocalizer::predictTo(double t_s)
     Q(W, W) = p_.yawAccelNoise_radps2 * p_.yawAccelNoise_radps2 * dt;
     Q(Bias, Bias) = p_.gyroBiasWalk_radps * p_.gyroBiasWalk_radps * dt;
     Q(Scale, Scale) = p_.odometryScaleWalk * p_.odometryScaleWalk * dt;
+    Q(OdoYawScale, OdoYawScale) = p_.odoYawScaleWalk * p_.odoYawScaleWalk * dt;
+    Q(OdoYawOffset, OdoYawOffset) = p_.odoYawOffsetWalk_radpm * p_.odoYawOffsetWalk_radpm * dt;
+    if (p_.gnssErrorCorrelation_s > 0.0) {
+        const double a = std::exp(-dt / p_.gnssErrorCorrelation_s);
+        x_(GnssErrX) *= a;
+        x_(GnssErrY) *= a;
+        F(GnssErrX, GnssErrX) = F(GnssErrY, GnssErrY) = a;
+        Q(GnssErrX, GnssErrX) = Q(GnssErrY, GnssErrY) = gnssCorrelatedVar_m2_ * (1.0 - a * a);
+    }
     P_ = F * P_ * F.transpose() + Q;
 }
 
@@ -127,6 +151,20 @@ void EkfLocalizer::addOdometry(const OdometrySample& sample)
     Eigen::Matrix<double, 1, 1> R;
     R(0) = p_.odometryNoise_mps * p_.odometryNoise_mps;
     update<1>(nu, H, R, false);
+    if (!p_.useOdometryYawRate)
+        return;
+    // Differential yaw rate = yaw scale x yaw rate + offset x speed (a wheel-size mismatch turns
+    // the robot's idea of "straight").
+    const double measuredYawRate = (sample.right_m - sample.left_m) / (p_.odometryTrackWidth_m * sample.dt_s);
+    nu(0) = measuredYawRate - (x_(OdoYawScale) * x_(W) + x_(OdoYawOffset) * x_(V));
+    H.setZero();
+    H(0, W) = x_(OdoYawScale);
+    H(0, OdoYawScale) = x_(W);
+    H(0, V) = x_(OdoYawOffset);
+    H(0, OdoYawOffset) = x_(V);
+    const double turn = p_.odometryYawRateTurnNoise * x_(W);
+    R(0) = p_.odometryYawRateNoise_radps * p_.odometryYawRateNoise_radps + turn * turn;
+    update<1>(nu, H, R, false);
 }
 
 Point2 EkfLocalizer::antennaOffset(double yaw_rad) const
@@ -148,8 +186,23 @@ double EkfLocalizer::gnssSigma_m(const GnssFix& fix) const
     return std::max(floor_m, std::isfinite(fix.hAcc_m) ? fix.hAcc_m : floor_m);
 }
 
+void EkfLocalizer::resetGnssError(double sigma_m, FixType type)
+{
+    // A new kind of solution has an error of its own: forget the old one.
+    const double white = p_.gnssErrorCorrelation_s > 0.0 ? p_.gnssWhiteShare : 1.0;
+    gnssCorrelatedVar_m2_ = (1.0 - white * white) * sigma_m * sigma_m;
+    gnssErrorFor_ = type;
+    for (int i : {int(GnssErrX), int(GnssErrY)}) {
+        x_(i) = 0.0;
+        P_.row(i).setZero();
+        P_.col(i).setZero();
+        P_(i, i) = gnssCorrelatedVar_m2_;
+    }
+}
+
 void EkfLocalizer::initialiseFrom(const GnssFix& fix, double sigma_m)
 {
+    resetGnssError(sigma_m, fix.type);
     const Point2 offset = hasYaw_ ? antennaOffset(x_(Yaw)) : Point2{};
     x_(X) = fix.antenna_m.x - offset.x;
     x_(Y) = fix.antenna_m.y - offset.y;
@@ -176,14 +229,21 @@ void EkfLocalizer::addGnss(const GnssFix& fix)
         health_.lastGnssAccepted_s = fix.t_s;
         ++health_.gnssAcceptedTotal;
     } else {
+        if (fix.type != gnssErrorFor_)
+            resetGnssError(sigma_m, fix.type);
         const Point2 offset = antennaOffset(x_(Yaw));
-        Eigen::Vector2d nu(fix.antenna_m.x - (x_(X) + offset.x), fix.antenna_m.y - (x_(Y) + offset.y));
+        Eigen::Vector2d nu(fix.antenna_m.x - (x_(X) + offset.x + x_(GnssErrX)),
+                           fix.antenna_m.y - (x_(Y) + offset.y + x_(GnssErrY)));
         Eigen::Matrix<double, 2, kStates> H = Eigen::Matrix<double, 2, kStates>::Zero();
         H(0, X) = 1.0;
         H(1, Y) = 1.0;
         H(0, Yaw) = -offset.y; // d(offset.x)/dyaw
         H(1, Yaw) = offset.x;  // d(offset.y)/dyaw
-        const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * sigma_m * sigma_m;
+        H(0, GnssErrX) = 1.0;
+        H(1, GnssErrY) = 1.0;
+        // The white part of the sigma; the correlated part is in the state (its variance above).
+        const double white = p_.gnssErrorCorrelation_s > 0.0 ? p_.gnssWhiteShare : 1.0;
+        const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * (white * sigma_m) * (white * sigma_m);
         if (update<2>(nu, H, R, true)) {
             health_.lastGnssAccepted_s = fix.t_s;
             health_.gnssRejectedInARow = 0;

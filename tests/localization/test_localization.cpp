@@ -30,6 +30,7 @@ private slots:
     void glitchIsRejectedByTheGate();
     void persistentJumpIsAcceptedByGlitchReset();
     void outageIsBridgedByDeadReckoning();
+    void thirtySecondOutageDriftsLessThan15cm();
     void stoppedCorrectionsDegradeTheFix();
     void gyroAloneDriftsInYaw();
     void sameSeedSameEstimate();
@@ -156,6 +157,37 @@ void TestLocalization::outageIsBridgedByDeadReckoning()
     QVERIFY2(afterMax < 0.1, qPrintable(QString::number(afterMax)));
 }
 
+void TestLocalization::thirtySecondOutageDriftsLessThan15cm()
+{
+    // Issue 4's target, as localization_bench measures it (seeds 1-8 here, more there): no GNSS
+    // for 30 s across a lane end. The wheels' differential yaw rate and the correlated GNSS error
+    // state are what bring it under 0.15 m; without the differential the drift is larger.
+    double worst = 0, sumWith = 0, sumWithout = 0;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+        ScenarioConfig c;
+        c.seed = std::uint64_t(seed);
+        const double from = 50.0 + 2.0 * (seed % 10);
+        c.outages.push_back({from, from + 30.0});
+        EkfLocalizer ekf;
+        EkfParameters gyroOnly;
+        gyroOnly.useOdometryYawRate = false;
+        EkfLocalizer without(gyroOnly);
+        const auto rs = runScenario(c, std::vector<PoseEstimator*>{&ekf, &without});
+        double end[2] = {0, 0};
+        for (int k = 0; k < 2; ++k)
+            for (const auto& p : rs[std::size_t(k)].trace)
+                if (p.t_s < from + 30.0 && p.valid)
+                    end[k] = distance_m(p.estimate_m, p.truth_m);
+        worst = std::max(worst, end[0]);
+        sumWith += end[0];
+        sumWithout += end[1];
+    }
+    qInfo("30 s outage, seeds 1-%d: worst drift %.3f m; mean %.3f m with the wheels' yaw rate, %.3f m without", kSeeds,
+          worst, sumWith / kSeeds, sumWithout / kSeeds);
+    QVERIFY2(worst <= 0.15, qPrintable(QString::number(worst)));
+    QVERIFY(sumWith < sumWithout);
+}
+
 void TestLocalization::stoppedCorrectionsDegradeTheFix()
 {
     sim::GnssReceiverSim rx({}, sim::RandomSource(1, 4));
@@ -222,6 +254,12 @@ void TestLocalization::invalidParametersAreRefused()
     } catch (const Error& e) {
         QVERIFY(std::string(e.what()).find("gyroNoise_radps") != std::string::npos);
     }
+    EkfParameters share;
+    share.gnssWhiteShare = 0.0;
+    QVERIFY_THROWS_EXCEPTION(Error, EkfLocalizer{share});
+    EkfParameters track;
+    track.odometryTrackWidth_m = -0.45;
+    QVERIFY_THROWS_EXCEPTION(Error, EkfLocalizer{track});
     sim::GnssSimParameters g;
     g.rate_hz = 0;
     QVERIFY_THROWS_EXCEPTION(Error, sim::GnssReceiverSim(g, sim::RandomSource(1, 1)));

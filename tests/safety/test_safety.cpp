@@ -34,6 +34,9 @@ private slots:
     void geofenceKeepsOutOfObstacles();
     void geofenceOnThePaperField();
     void geofenceRefusesAFieldTooNarrow();
+    void regressionHeldRobotDoesNotCreepUpToTheFence();
+    void regressionFlickeringSpeedSignDoesNotReleaseTheFence();
+    void regressionFenceAllowsForTheEstimatesUncertainty();
     void linkLossAfterTimeout();
     void rtkGateHoldsUntilFixedForAWhile();
     void batteryHasHysteresis();
@@ -96,6 +99,86 @@ void TestSafety::geofenceRefusesAFieldTooNarrow()
     } catch (const Error& e) {
         QVERIFY(std::string(e.what()).find("strip") != std::string::npos);
     }
+}
+
+void TestSafety::regressionHeldRobotDoesNotCreepUpToTheFence()
+{
+    // geofence_bench found the body 5-7 cm past the boundary: a robot the fence had stopped was
+    // released as soon as it stood still (stop point = its position), crept on, was stopped again,
+    // and so on up to the allowed area's edge, where any estimate error carried the body past the
+    // tolerance. A robot driving east at the fence, braking only on its verdicts, 50 Hz:
+    const double edge = 10.0 - 0.2; // allowed area's east edge for the reference point
+    const auto approach = [&](const Geofence& fence, int& holds) {
+        double x = 8.0, v = 0.0;
+        const double dt = 0.02, accel = 0.8, cruise = 0.3;
+        bool held = false;
+        for (int i = 0; i < 60 * 50; ++i) {
+            const bool breach = fence.check({x, 2.0}, 0.0, v + 1e-4).breach; // an estimate is never exactly 0
+            holds += breach && !held ? 1 : 0;
+            held = breach;
+            v = breach ? std::max(0.0, v - accel * dt) : std::min(cruise, v + accel * dt);
+            x += v * dt;
+        }
+        return edge - x;
+    };
+    GeofenceParameters noFloor;
+    noFloor.minLookAhead_m = 0.0;
+    int holdsBefore = 0, holds = 0;
+    const double before = approach(Geofence(squareField(), noFloor), holdsBefore);
+    const Geofence fence(squareField());
+    const double after = approach(fence, holds);
+    qInfo("stopped %.4f m before the allowed edge after %d holds (without the floor %.4f m after %d holds)", after,
+          holds, before, holdsBefore);
+    QVERIFY2(before < 0.005, qPrintable(QString::number(before))); // the old behaviour, for the record
+    // The floor less the braking from the speed reached inside it (v with 0.2 v + v^2/1.6 = 0.03).
+    QVERIFY2(after >= 0.015, qPrintable(QString::number(after)));
+    QVERIFY(after < 0.2); // it did drive up to the fence
+    // Exactly 0 is a position test: the same point standing still is inside.
+    QVERIFY(!fence.check({edge - 0.01, 2.0}, 0.0, 0.0).breach);
+    QVERIFY(fence.check({edge - 0.01, 2.0}, 0.0, 1e-4).breach);
+    QVERIFY(!fence.check({edge - 0.05, 2.0}, M_PI, 1e-4).breach); // creeping, clear both ways
+    GeofenceParameters bad;
+    bad.minLookAhead_m = -0.1;
+    QVERIFY_THROWS_EXCEPTION(Error, Geofence(squareField(), bad));
+}
+
+void TestSafety::regressionFlickeringSpeedSignDoesNotReleaseTheFence()
+{
+    // At rest the EKF's speed flickers around 0; the look-ahead followed its sign, so a robot
+    // held facing the fence was released (looking backwards) whenever the estimate dipped below
+    // 0, crept on, and ended 9 cm past the boundary in geofence_bench.
+    const Geofence fence(squareField());
+    const double edge = 10.0 - 0.2;
+    const Point2 atFence{edge - 0.02, 2.0};
+    QVERIFY(fence.check(atFence, 0.0, +1e-4).breach);
+    QVERIFY(fence.check(atFence, 0.0, -1e-4).breach);
+    // Backing slowly towards the fence is held too, and creeping well inside is not.
+    QVERIFY(fence.check(atFence, M_PI, -0.05).breach);
+    QVERIFY(!fence.check({5.0, 2.0}, 0.0, -1e-4).breach);
+    // Faster, the direction is the speed's: reversing away from the fence at 0.3 m/s is fine.
+    QVERIFY(!fence.check({edge - 0.1, 2.0}, 0.0, -0.3).breach);
+    QVERIFY(fence.check({edge - 0.1, 2.0}, 0.0, 0.3).breach);
+    GeofenceParameters bad;
+    bad.eitherWayBelow_mps = -1.0;
+    QVERIFY_THROWS_EXCEPTION(Error, Geofence(squareField(), bad));
+}
+
+void TestSafety::regressionFenceAllowsForTheEstimatesUncertainty()
+{
+    // geofence_bench: the fence stopped the estimated body at the tolerance and the estimate's own
+    // 1-3.5 cm error carried the true body past it (65 of 1000 runs). The stop point must now clear
+    // the allowed edge by 2 sigma of the estimate.
+    const Geofence fence(squareField());
+    const Point2 p{5.0, 0.2 + 0.03}; // standing 3 cm inside the allowed area's south edge
+    QVERIFY(!fence.check(p, 0.0, 0.0, 0.0).breach);  // a true pose
+    QVERIFY(!fence.check(p, 0.0, 0.0, 0.01).breach); // RTK fixed: 2 cm needed, 3 cm there
+    QVERIFY(fence.check(p, 0.0, 0.0, 0.02).breach);  // 4 cm needed
+    // On an edge lane (the planner's half-width from the edge, 5 cm inside the allowed area) a
+    // robot with an RTK-fixed estimate keeps driving.
+    QVERIFY(!fence.check({5.0, 0.25}, 0.0, 0.2, 0.012).breach);
+    GeofenceParameters bad;
+    bad.uncertaintySigmas = -1;
+    QVERIFY_THROWS_EXCEPTION(parkbot::Error, Geofence(squareField(), bad));
 }
 
 void TestSafety::linkLossAfterTimeout()

@@ -7,9 +7,16 @@
 //   yawRate_radps      true yaw rate
 //   gyroBias_radps     gyro reading minus true yaw rate (slowly wandering)
 //   odometryScale      odometry's distance / true distance (wheel wear, tyre pressure, slip)
+//   odoYawScale        wheels' differential yaw rate / true yaw rate (skidding in turns, track width)
+//   odoYawOffset_radpm differential yaw rate per metre driven straight (left/right wheel size mismatch)
+//   gnssError_m (x, y) the receiver's slowly wandering position error (multipath, atmosphere), a
+//                      first-order Gauss-Markov process: taking it as white made the filter read its
+//                      drift over a few seconds as a heading error
 // Speed and yaw rate are states (driven by acceleration noise) observed by odometry and the
-// gyro, so the bias and the scale become observable once GNSS sees the robot move; yaw is
-// observable from GNSS velocity (no two-fix trick needed). GNSS positions pass a 5-sigma
+// gyro, so the bias and the scales become observable once GNSS sees the robot move; yaw is
+// observable from GNSS velocity (no two-fix trick needed). The wheels' differential is a second,
+// noisier yaw-rate sensor whose errors do not wander like the gyro's bias: once its scale and
+// offset are learnt it holds the bias during a GNSS outage. GNSS positions pass a 5-sigma
 // innovation gate; a disagreement that persists is taken as a real jump (glitch reset).
 
 #include "parkbot/core_export.hpp"
@@ -27,6 +34,20 @@ struct EkfParameters {
     double odometryScaleWalk = 1e-4;     ///< random-walk density of the odometry scale, 1 / sqrt(s)
     double gyroNoise_radps = 0.01;       ///< white noise of one gyro sample, rad/s (1 sigma)
     double odometryNoise_mps = 0.03;     ///< white noise of one odometry speed, m/s (1 sigma), slip included
+    /// Yaw rate from the wheels' differential, (right - left) / track: its noise per sample
+    /// (ticks, slip) and the share of the yaw rate added to it in turns (skidding varies).
+    bool useOdometryYawRate = true;
+    double odometryTrackWidth_m = 0.45;        ///< nominal; the scale state absorbs an error
+    double odometryYawRateNoise_radps = 0.02;  ///< about one tick per side per 50 Hz sample
+    double odometryYawRateTurnNoise = 0.05;
+    double odoYawScaleWalk = 1e-3;             ///< random-walk density of the yaw scale, 1 / sqrt(s)
+    double odoYawOffsetWalk_radpm = 1e-4;      ///< random-walk density of the offset, rad/m / sqrt(s)
+    double initialOdoYawScaleSigma = 0.15;
+    double initialOdoYawOffsetSigma_radpm = 0.1;
+    /// Correlation time of the GNSS position error, seconds (0: all of it white), and the share of
+    /// the position sigma that is white (the rest is the correlated part).
+    double gnssErrorCorrelation_s = 10.0;
+    double gnssWhiteShare = 0.3;
     double minVelocitySpeed_mps = 0.15;  ///< GNSS velocity is used for yaw only above this speed
     double gateSigma = 5.0;              ///< innovation gate, in standard deviations
     double glitchResetAfter_s = 5.0;     ///< GNSS refused for this long with a usable fix -> reset to it
@@ -38,7 +59,7 @@ struct EkfParameters {
 
 class PARKBOT_CORE_EXPORT EkfLocalizer final : public PoseEstimator {
 public:
-    static constexpr int kStates = 7;
+    static constexpr int kStates = 11;
     using StateVector = Eigen::Matrix<double, kStates, 1>;
     using Covariance = Eigen::Matrix<double, kStates, kStates>;
 
@@ -56,7 +77,7 @@ public:
     const Covariance& covariance() const { return P_; }
 
 private:
-    enum Index { X = 0, Y, Yaw, V, W, Bias, Scale };
+    enum Index { X = 0, Y, Yaw, V, W, Bias, Scale, OdoYawScale, OdoYawOffset, GnssErrX, GnssErrY };
     void predictTo(double t_s);
     /// Scalar or vector measurement update; returns false (and changes nothing) when gated out.
     template <int M>
@@ -74,6 +95,9 @@ private:
     bool hasPosition_ = false;
     bool hasYaw_ = false;
     double firstRejected_s_ = -1.0;
+    double gnssCorrelatedVar_m2_ = 0.0; ///< stationary variance of the correlated GNSS error now
+    FixType gnssErrorFor_ = FixType::None; ///< fix type that variance belongs to
+    void resetGnssError(double sigma_m, FixType type);
     LocalizationHealth health_;
 };
 
