@@ -16,5 +16,6 @@ set_target_properties(parkbot PROPERTIES MACOSX_BUNDLE OFF)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gnss.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/trial.cmake OPTIONAL)
 
 install(TARGETS parkbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

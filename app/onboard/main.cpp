@@ -1,5 +1,7 @@
 // parkbot-onboard: the robot daemon (wiring only). With --sim: the simulated robot and its
-// autonomy, talking MAVLink 2 to the station over --link (sim_mission_runner.hpp).
+// autonomy (sim_mission_runner.hpp); without: the real devices (hardware_mission_runner.hpp,
+// docs/hardware.md). Either way MAVLink 2 to the station over --link.
+#include "hardware_mission_runner.hpp"
 #include "onboard_options.hpp"
 #include "sim_mission_runner.hpp"
 
@@ -42,6 +44,16 @@ int main(int argc, char* argv[])
         link::MavlinkLink link(options->link, vehicle::kRobotSysid, vehicle::kRobotCompid);
         QObject::connect(&link, &link::MavlinkLink::problem,
                          [&err](const QString& message) { err << "parkbot-onboard: link: " << message << '\n' << Qt::flush; });
+        if (!options->sim) {
+            parkbot::onboard::HardwareMissionRunner robot(*options, loaded.fields.front(), link);
+            link.start();
+            robot.start(); // throws when a device cannot be opened
+            err << "parkbot-onboard: running " << QString::fromStdString(loaded.fields.front().name()) << " with GNSS "
+                << options->gnss << ", camera " << options->camera << ", actuator bridge " << options->actuator << " on "
+                << link.describe() << '\n'
+                << Qt::flush;
+            return app.exec();
+        }
         parkbot::onboard::SimMissionRunner runner(*options, loaded.fields.front(), link);
         QObject::connect(&runner, &parkbot::onboard::SimMissionRunner::finished, &app, &QCoreApplication::exit);
         link.start();

@@ -1,5 +1,8 @@
 #include "onboard_options.hpp"
 
+#include "parkbot/comms/link_url.hpp"
+#include "parkbot/core/error.hpp"
+
 #include <QCommandLineParser>
 #include <QTextStream>
 
@@ -10,13 +13,29 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     *exitNow = false;
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Parkbot robot daemon. With --sim it drives a simulated robot in a simulated park (DESIGN.md §6), "
-        "talking MAVLink 2 to the station over --link."));
+        "Parkbot robot daemon, talking MAVLink 2 to the station over --link.\n"
+        "  parkbot-onboard --sim --field FIELD [...]: a simulated robot in a simulated park (DESIGN.md §6).\n"
+        "  parkbot-onboard --gnss URL --camera SOURCE --actuator URL --field FIELD [--link URL]: the real robot\n"
+        "    (docs/hardware.md), e.g. --gnss serial:///dev/ttyACM0?baud=115200 --camera 0\n"
+        "    --actuator serial:///dev/ttyUSB1?baud=115200."));
     const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help."));
     const QCommandLineOption version(QStringLiteral("version"), QStringLiteral("Show the version."));
     const QCommandLineOption sim(QStringLiteral("sim"), QStringLiteral("Run against the simulated world."));
-    const QCommandLineOption field(QStringLiteral("field"), QStringLiteral("Field file: the simulated park and the mission area."),
+    const QCommandLineOption field(QStringLiteral("field"),
+                                   QStringLiteral("Field file: the mission area (and with --sim the simulated park)."),
                                    QStringLiteral("FIELD"));
+    const QCommandLineOption gnss(QStringLiteral("gnss"),
+                                  QStringLiteral("Real robot: the GNSS receiver (NMEA / UBX), serial:///dev/ttyACM0?baud=115200 "
+                                                 "or tcp://HOST:PORT. RTCM relayed by the station is written to it."),
+                                  QStringLiteral("URL"));
+    const QCommandLineOption camera(QStringLiteral("camera"),
+                                    QStringLiteral("Real robot: the camera, a device index (0), a video file or a stream URL "
+                                                   "(OpenCV VideoCapture; 300x300 frames at up to 10/s)."),
+                                    QStringLiteral("SOURCE"));
+    const QCommandLineOption actuator(QStringLiteral("actuator"),
+                                      QStringLiteral("Real robot: the actuator bridge (motors, rake, gyro, battery), "
+                                                     "serial:///dev/ttyUSB1?baud=115200; protocol in docs/hardware.md."),
+                                      QStringLiteral("URL"));
     const QCommandLineOption link(QStringLiteral("link"),
                                   QStringLiteral("Link to the station (default udp://127.0.0.1:14550)."), QStringLiteral("URL"));
     const QCommandLineOption trash(QStringLiteral("trash"), QStringLiteral("Litter items in the world (default 10)."),
@@ -32,6 +51,10 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     const QCommandLineOption localizer(QStringLiteral("localizer"),
                                        QStringLiteral("ekf (default) or paper (the paper's two-fix dead reckoning)."),
                                        QStringLiteral("NAME"));
+    const QCommandLineOption batteryDrain(QStringLiteral("battery-drain"),
+                                          QStringLiteral("Simulated battery drain, percent per hour (default 20: the "
+                                                         "robot holds at 15 % after about 4 h)."),
+                                          QStringLiteral("PCT"));
     const QCommandLineOption maxTime(QStringLiteral("max-sim-time"),
                                      QStringLiteral("End the mission after this many simulated seconds from its start (default 7200)."),
                                      QStringLiteral("S"));
@@ -42,7 +65,8 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         QStringLiteral("SOURCE"));
     const QCommandLineOption exitDone(QStringLiteral("exit-when-done"),
                                       QStringLiteral("Quit 3 s after the mission is done and the truth is reported."));
-    parser.addOptions({help, version, sim, field, link, trash, distractors, seed, speedUp, localizer, maxTime, corrections, exitDone});
+    parser.addOptions({help, version, sim, field, gnss, camera, actuator, link, trash, distractors, seed, speedUp, localizer,
+                       maxTime, batteryDrain, corrections, exitDone});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -78,6 +102,7 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     o.seed = static_cast<std::uint64_t>(number(seed, 0, 4294967295.0, 1, &ok));
     o.speedUp = number(speedUp, 0, 10000, 1.0, &ok);
     o.maxSimTime_s = number(maxTime, 1, 1e7, 7200, &ok);
+    o.batteryDrain_percentPerHour = number(batteryDrain, 0, 1000, 20, &ok);
     o.exitWhenDone = parser.isSet(exitDone);
     if (parser.isSet(localizer)) {
         const QString name = parser.value(localizer);
@@ -97,15 +122,54 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     }
     if (!ok)
         return std::nullopt;
-    if (!o.sim) {
-        *error = QStringLiteral("only --sim is built so far: the real drivers (serial GNSS, camera, actuator bridge) "
-                                "are not wired yet");
+    if (o.sim) {
+        for (const QCommandLineOption* real : {&gnss, &camera, &actuator})
+            if (parser.isSet(*real)) {
+                *error = QStringLiteral("--%1 is for the real robot; --sim simulates its devices").arg(real->names().first());
+                return std::nullopt;
+            }
+        if (o.fieldPath.isEmpty()) {
+            *error = QStringLiteral("--sim needs --field FIELD");
+            return std::nullopt;
+        }
+        return o;
+    }
+    for (const QCommandLineOption* simOnly : {&trash, &distractors, &seed, &speedUp, &maxTime, &batteryDrain, &corrections, &exitDone})
+        if (parser.isSet(*simOnly)) {
+            *error = QStringLiteral("--%1 only applies with --sim").arg(simOnly->names().first());
+            return std::nullopt;
+        }
+    QStringList missing;
+    for (const QCommandLineOption* needed : {&gnss, &camera, &actuator, &field})
+        if (!parser.isSet(*needed) || parser.value(*needed).isEmpty())
+            missing << QStringLiteral("--") + needed->names().first();
+    if (!missing.isEmpty()) {
+        // --field stays required until the station's fence upload is wired (OnboardPlanning).
+        *error = QStringLiteral("the real robot needs --gnss URL, --camera SOURCE, --actuator URL and --field FIELD "
+                                "(missing: %1; or --sim)")
+                     .arg(missing.join(QStringLiteral(", ")));
         return std::nullopt;
     }
-    if (o.fieldPath.isEmpty()) {
-        *error = QStringLiteral("--sim needs --field FIELD");
+    o.gnss = parser.value(gnss);
+    o.camera = parser.value(camera);
+    o.actuator = parser.value(actuator);
+    const auto checkUrl = [error](const QString& option, const QString& text, bool tcpAllowed) {
+        try {
+            const comms::LinkUrl u = comms::LinkUrl::parse(text.toStdString());
+            const bool good = u.scheme == comms::LinkUrl::Scheme::Serial ||
+                              (tcpAllowed && u.scheme == comms::LinkUrl::Scheme::Tcp && !u.listens());
+            if (!good)
+                *error = QStringLiteral("--%1 %2: expected %3").arg(option, text,
+                                                                    tcpAllowed ? QStringLiteral("serial:///dev/ttyACM0?baud=115200 or tcp://HOST:PORT")
+                                                                               : QStringLiteral("serial:///dev/ttyUSB1?baud=115200"));
+            return good;
+        } catch (const Error& e) {
+            *error = QStringLiteral("--%1 %2: %3").arg(option, text, QString::fromUtf8(e.what()));
+            return false;
+        }
+    };
+    if (!checkUrl(QStringLiteral("gnss"), o.gnss, true) || !checkUrl(QStringLiteral("actuator"), o.actuator, false))
         return std::nullopt;
-    }
     return o;
 }
 

@@ -19,10 +19,16 @@ struct OnboardOptions {
     double speedUp = 1.0;      ///< simulated seconds per wall second; 0 = as fast as possible
     bool paperLocalizer = false;
     double maxSimTime_s = 7200; ///< the simulation ends here even if the mission has not
+    double batteryDrain_percentPerHour = 20.0; ///< the simulated battery
     bool exitWhenDone = false;  ///< quit a few seconds after the mission is done (for scripted trials)
     /// Where the simulated receiver's corrections come from: the simulator's own base station, or
     /// RTCM the station relays over the link (GPS_RTCM_DATA), as on the real robot.
     bool correctionsFromLink = false;
+
+    // Without --sim: the real drivers (docs/hardware.md).
+    QString gnss;     ///< the GNSS receiver: serial:///dev/ttyACM0?baud=115200 or tcp://HOST:PORT
+    QString camera;   ///< a VideoCapture device index ("0"), a video file or a stream URL
+    QString actuator; ///< the actuator bridge: serial:///dev/ttyUSB1?baud=115200
 };
 
 /// Parses argv; on error returns nothing and sets *error (one line); on --help/--version sets *exitNow.

@@ -6,6 +6,7 @@
 #include "parkbot/perception/colour_classifier.hpp"
 
 #include <cmath>
+#include <functional>
 
 namespace parkbot::onboard {
 
@@ -15,17 +16,6 @@ namespace {
 
 constexpr int kTickInterval_ms = 10;
 constexpr int kMaxStepsPerTick = 500; ///< at most 10 simulated seconds per tick (keeps the link served)
-
-msg::Heartbeat robotHeartbeat()
-{
-    msg::Heartbeat hb;
-    hb.type = 10;     // MAV_TYPE_GROUND_ROVER
-    hb.autopilot = 0; // MAV_AUTOPILOT_GENERIC
-    hb.base_mode = 1; // CUSTOM_MODE_ENABLED
-    hb.system_status = 3;
-    hb.mavlink_version = 3;
-    return hb;
-}
 
 /// What a receiver accepts as a correction: a whole RTCM3 frame with a good CRC-24Q.
 bool isRtcm3Frame(const QByteArray& m)
@@ -50,30 +40,39 @@ sim::SimWorld makeWorld(const Field& field, const OnboardOptions& o)
     return sim::SimWorld(field, wp);
 }
 
+/// The rig's rake as the autonomy sees it: targets come in the plan's frame.
+class PlanFrameActuator final : public autonomy::PickupActuator {
+public:
+    PlanFrameActuator(autonomy::PickupActuator& rig, std::function<Point2(Point2)> toWorld)
+        : rig_(rig), toWorld_(std::move(toWorld))
+    {
+    }
+    void start(double t_s, Point2 target_m) override { rig_.start(t_s, toWorld_(target_m)); }
+    std::optional<autonomy::PickupOutcome> poll(double t_s) override { return rig_.poll(t_s); }
+
+private:
+    autonomy::PickupActuator& rig_;
+    std::function<Point2(Point2)> toWorld_;
+};
+
 } // namespace
 
 SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& field, comms::link::MavlinkLink& link,
                                    QObject* parent)
     : QObject(parent)
     , options_(options)
+    , worldField_(field)
     , field_(field)
-    , plan_(planning::planCoverage(field_, {}))
     , endpoint_(link, robotHeartbeat())
+    , planning_(endpoint_, field)
     , telemetry_(endpoint_, link, field_)
     , rtcm_(link)
 {
-    const auto& path = plan_.waypoints_local;
-    sim::RigParameters rp;
-    rp.seed = options_.seed;
-    // The operator puts the robot down at the plan's start, facing along the first lane.
-    const double yaw0 = std::atan2(path[1].y - path[0].y, path[1].x - path[0].x);
-    rig_ = std::make_unique<sim::SimRig>(makeWorld(field_, options_), rp, path[0], yaw0);
-    autonomy::AutonomyConfig config;
-    config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
-    autonomy_ = std::make_unique<autonomy::Autonomy>(field_, path, config,
-                                                     std::make_unique<perception::ColourClassifier>(), *rig_);
+    placeRobotAtPlanStart();
+    buildAutonomy();
+    planning_.setChangeAllowed([this] { return autonomy_->mission().state() == mission::MissionState::Idle; });
+    connect(&planning_, &OnboardPlanning::planChanged, this, &SimMissionRunner::adoptPlan);
     if (options_.correctionsFromLink) {
-        rig_->setCorrections(false);
         connect(&rtcm_, &comms::vehicle::RtcmReceiver::rtcm, this, [this](const QByteArray& message) {
             if (isRtcm3Frame(message))
                 rig_->correctionsArrived();
@@ -85,15 +84,63 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     connect(&timer_, &QTimer::timeout, this, &SimMissionRunner::tick);
 }
 
+void SimMissionRunner::placeRobotAtPlanStart()
+{
+    // The operator puts the robot down at the start of the plan it will run, facing along the
+    // first lane: at boot the plan of the --field file, and again when the station's fence gives
+    // a plan that starts elsewhere before any mission ran (the robot is carried, not driven; a
+    // fence rounded to degE7 can move the start by a cell). The simulated clock starts afresh.
+    const auto& path = planning_.plan().waypoints_local;
+    sim::RigParameters rp;
+    rp.seed = options_.seed;
+    rp.batteryDrain_percentPerHour = options_.batteryDrain_percentPerHour;
+    const double yaw0 = std::atan2(path[1].y - path[0].y, path[1].x - path[0].x);
+    rig_ = std::make_unique<sim::SimRig>(makeWorld(worldField_, options_), rp, planToWorld(path[0]), yaw0);
+    if (options_.correctionsFromLink)
+        rig_->setCorrections(false);
+    actuator_ = std::make_unique<PlanFrameActuator>(*rig_, [this](Point2 p) { return planToWorld(p); });
+    metrics_ = {};
+}
+
+void SimMissionRunner::buildAutonomy()
+{
+    autonomy::AutonomyConfig config;
+    config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
+    autonomy_ = std::make_unique<autonomy::Autonomy>(field_, planning_.plan().waypoints_local, config,
+                                                     std::make_unique<perception::ColourClassifier>(), *actuator_);
+}
+
+void SimMissionRunner::adoptPlan()
+{
+    // Only while idle (OnboardPlanning asks): nothing of a mission is lost by starting afresh;
+    // the estimator finds its pose again from the next fixes.
+    field_ = planning_.field();
+    const GeoPoint a = field_.frame().origin(), b = worldField_.frame().origin();
+    sameFrame_ = a.lat_deg == b.lat_deg && a.lon_deg == b.lon_deg && a.height_m == b.height_m;
+    if (missionStart_s_ < 0)
+        placeRobotAtPlanStart();
+    buildAutonomy();
+}
+
+Point2 SimMissionRunner::worldToPlan(Point2 p) const
+{
+    return sameFrame_ ? p : field_.frame().toLocal2(worldField_.frame().toGeo2(p));
+}
+
+Point2 SimMissionRunner::planToWorld(Point2 p) const
+{
+    return sameFrame_ ? p : worldField_.frame().toLocal2(field_.frame().toGeo2(p));
+}
+
 void SimMissionRunner::start()
 {
     endpoint_.start();
     wall_.start();
     timer_.start();
     endpoint_.statusText(6, QStringLiteral("parkbot-onboard --sim: %1, %2 waypoints, plan %3")
-                                .arg(QString::fromStdString(field_.name()))
-                                .arg(plan_.waypoints_local.size())
-                                .arg(QString::fromStdString(plan_.report.digest)));
+                                .arg(QString::fromStdString(worldField_.name()))
+                                .arg(planning_.plan().waypoints_local.size())
+                                .arg(QString::fromStdString(planning_.plan().report.digest)));
 }
 
 void SimMissionRunner::tick()
@@ -107,7 +154,11 @@ void SimMissionRunner::tick()
         missionStart_s_ = rig_->now_s();
     // A robot waiting for the operator lives in real time; a running mission at the speed-up
     // (0: as fast as this machine can, a bounded number of steps per tick so the link is served).
-    const double k = waiting ? 1.0 : options_.speedUp;
+    // So does a robot holding for a lost link: the station's heartbeat comes in wall time, and at
+    // full speed one second without it was 740 s of robot time (regression: the trial's first
+    // heartbeat reaches the robot about a second after arm and start).
+    const bool linkHold = (autonomy_->mission().failsafes() & static_cast<std::uint32_t>(mission::Failsafe::LinkLost)) != 0;
+    const double k = waiting || linkHold ? 1.0 : options_.speedUp;
     simBudget_s_ = k > 0 ? std::min(simBudget_s_ + dWall_s * k, 10.0) : 1e300;
     const double step_s = sim::RigParameters{}.step_s;
     for (int i = 0; i < kMaxStepsPerTick && simBudget_s_ >= step_s; ++i) {
@@ -122,7 +173,7 @@ void SimMissionRunner::tick()
             qWarning("t %.1f state %s failsafes %s station %d", rig_->now_s(),
                      mission::missionStateName(autonomy_->mission().state()).c_str(),
                      mission::failsafeNames(autonomy_->mission().failsafes()).c_str(), int(endpoint_.stationAlive()));
-        reportPlan();
+        planning_.reportDigest();
         lastPlanReport_s_ = wall_s;
     }
     const auto state = autonomy_->mission().state();
@@ -152,8 +203,11 @@ bool SimMissionRunner::stepOnce()
         autonomy_->stationHeartbeat(t);
     autonomy_->addGyro(s.gyro);
     autonomy_->addOdometry(s.odometry);
-    if (s.gnss)
-        autonomy_->addGnss(*s.gnss);
+    if (s.gnss) {
+        localization::GnssFix fix = *s.gnss;
+        fix.antenna_m = worldToPlan(fix.antenna_m);
+        autonomy_->addGnss(fix);
+    }
     if (s.frameDue && autonomy_->wantsFrames())
         autonomy_->addFrame(t, rig_->renderFrame());
     autonomy_->batteryLevel(t, s.battery_percent);
@@ -162,39 +216,51 @@ bool SimMissionRunner::stepOnce()
     for (const auto& e : events)
         if (std::holds_alternative<autonomy::Detection>(e))
             rig_->noteDetection(t);
+    if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) { // state and failsafe changes, simulated time
+        static std::uint32_t lastFailsafes = 0;
+        if (autonomy_->mission().failsafes() != lastFailsafes) {
+            lastFailsafes = autonomy_->mission().failsafes();
+            qWarning("t %.2f failsafes %s", t, mission::failsafeNames(lastFailsafes).c_str());
+        }
+        for (const auto& e : events)
+            if (const auto* change = std::get_if<autonomy::MissionChange>(&e))
+                if (change->transition.from != change->transition.to)
+                    qWarning("t %.2f %s -> %s: %s", t, mission::missionStateName(change->transition.from).c_str(),
+                             mission::missionStateName(change->transition.to).c_str(), change->transition.reason.c_str());
+    }
     telemetry_.publishEvents(events);
     const autonomy::AutonomyStatus status = autonomy_->status();
+    metrics_.add(status, worldToPlan(rig_->truth().position_m), planning_.plan().waypoints_local);
     telemetry_.updateHeartbeat(status);
     telemetry_.publishStatus(status);
     return true;
-}
-
-void SimMissionRunner::reportPlan()
-{
-    msg::ParkbotPlanDigest m;
-    m.waypoint_count = static_cast<std::uint32_t>(plan_.waypoints_local.size());
-    m.free_cells = static_cast<std::uint32_t>(plan_.report.free_cells);
-    const std::string& d = plan_.report.digest;
-    for (std::size_t i = 0; i < d.size() && i < m.digest.size(); ++i)
-        m.digest[i] = static_cast<std::uint8_t>(d[i]);
-    endpoint_.send(m);
 }
 
 void SimMissionRunner::reportTruth()
 {
     const sim::RobotTruth& truth = rig_->truth();
     const sim::TrialScore score = rig_->score();
-    const GeoPoint g = field_.frame().toGeo2(truth.position_m);
+    const GeoPoint g = worldField_.frame().toGeo2(truth.position_m);
+    const Point2 p = worldToPlan(truth.position_m);
     msg::ParkbotSimTruth m;
     m.time_usec = static_cast<std::uint64_t>(std::llround(truth.t_s * 1e6));
     m.lat = static_cast<std::int32_t>(std::lround(g.lat_deg * 1e7));
     m.lon = static_cast<std::int32_t>(std::lround(g.lon_deg * 1e7));
-    m.x_m = static_cast<float>(truth.position_m.x);
-    m.y_m = static_cast<float>(truth.position_m.y);
+    m.x_m = static_cast<float>(p.x);
+    m.y_m = static_cast<float>(p.y);
     m.yaw_rad = static_cast<float>(truth.yaw_rad);
     m.items_total = static_cast<std::uint16_t>(score.trash);
     m.items_collected = static_cast<std::uint16_t>(score.picked);
     m.items_driven_over = static_cast<std::uint16_t>(score.drivenOver);
+    m.items_detected = static_cast<std::uint16_t>(score.detected);
+    m.items_picked_of_detected = static_cast<std::uint16_t>(score.pickedOfDetected);
+    m.false_detections = static_cast<std::uint16_t>(score.falseDetections);
+    m.distractors_picked = static_cast<std::uint16_t>(score.distractorsPicked);
+    m.mission_s = missionStart_s_ >= 0 ? static_cast<float>(truth.t_s - missionStart_s_) : 0.0f;
+    m.position_rms_m = static_cast<float>(metrics_.positionRms_m());
+    m.crosstrack_rms_m = static_cast<float>(metrics_.crossTrackRms_m());
+    m.crosstrack_max_m = static_cast<float>(metrics_.crossTrackMax_m());
+    m.mission_done = autonomy_->mission().state() == mission::MissionState::Done ? 1 : 0;
     endpoint_.send(m);
     endpoint_.statusText(6, QStringLiteral("truth: %1/%2 picked, %3 seen, %4 detected")
                                 .arg(score.picked)

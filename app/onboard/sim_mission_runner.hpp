@@ -1,11 +1,18 @@
 #pragma once
 // parkbot-onboard --sim: the simulated robot (SimRig) and its autonomy (Autonomy) stepped on
 // the simulation clock, paced against the wall clock by the speed-up, with the station on the
-// other side of a real MAVLink link. The robot plans its own path from the field (the same
-// planner as the station) and reports the digest; at the end it reports the simulation truth.
+// other side of a real MAVLink link. The robot plans its own path (OnboardPlanning: from the
+// --field file at first, then from the fence and planner parameters the station sends) and
+// reports the digest; at the end it reports the simulation truth.
+//
+// Frames: the simulated world lives in the --field file's local frame; the autonomy in the
+// frame of the field it planned on (an uploaded fence has an origin of its own). Positions that
+// cross between them (GNSS fixes in, rake targets out, truth for scoring) are converted through
+// WGS84.
 
 #include "command_bridge.hpp"
 #include "onboard_options.hpp"
+#include "onboard_planning.hpp"
 #include "telemetry_publisher.hpp"
 
 #include "parkbot/autonomy/autonomy.hpp"
@@ -13,6 +20,7 @@
 #include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
 #include "parkbot/sim/sim_rig.hpp"
+#include "parkbot/sim/trial_metrics.hpp"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -37,16 +45,24 @@ signals:
 private:
     void tick();
     bool stepOnce();
-    void reportPlan();
     void reportTruth();
+    void placeRobotAtPlanStart();
+    void buildAutonomy();
+    void adoptPlan();
+    Point2 worldToPlan(Point2 p) const;
+    Point2 planToWorld(Point2 p) const;
 
     OnboardOptions options_;
-    Field field_;
-    planning::CoveragePlan plan_;
-    std::unique_ptr<sim::SimRig> rig_;
-    std::unique_ptr<autonomy::Autonomy> autonomy_;
+    Field worldField_;          ///< the simulated world's field (--field), the rig's frame
+    Field field_;               ///< the field the autonomy works on (its plan's frame)
+    bool sameFrame_ = true;     ///< field_ and worldField_ share their origin
     comms::vehicle::RobotEndpoint endpoint_;
+    OnboardPlanning planning_;
+    std::unique_ptr<sim::SimRig> rig_;
+    std::unique_ptr<autonomy::PickupActuator> actuator_; ///< the rig's rake, seen in the plan's frame
+    std::unique_ptr<autonomy::Autonomy> autonomy_;
     TelemetryPublisher telemetry_;
+    sim::TrialMetrics metrics_;
     comms::vehicle::RtcmReceiver rtcm_;
     QTimer timer_;
     QElapsedTimer wall_;

@@ -38,6 +38,17 @@ std::uint16_t headingCdeg(double yaw_rad)
 
 } // namespace
 
+msg::Heartbeat robotHeartbeat()
+{
+    msg::Heartbeat hb;
+    hb.type = 10;     // MAV_TYPE_GROUND_ROVER
+    hb.autopilot = 0; // MAV_AUTOPILOT_GENERIC
+    hb.base_mode = 1; // CUSTOM_MODE_ENABLED
+    hb.system_status = 3;
+    hb.mavlink_version = 3;
+    return hb;
+}
+
 TelemetryPublisher::TelemetryPublisher(comms::vehicle::RobotEndpoint& endpoint, comms::link::MavlinkLink& link,
                                        const Field& field)
     : endpoint_(endpoint)

@@ -10,6 +10,10 @@
 
 namespace parkbot::onboard {
 
+/// The robot's own HEARTBEAT before any state is known: a generic ground rover with custom modes
+/// (TelemetryPublisher::updateHeartbeat fills in the mission state).
+comms::mavlink::msg::Heartbeat robotHeartbeat();
+
 class TelemetryPublisher {
 public:
     TelemetryPublisher(comms::vehicle::RobotEndpoint& endpoint, comms::link::MavlinkLink& link, const Field& field);

@@ -2,6 +2,7 @@
 add_library(parkbot_records STATIC
   database.cpp
   migrations.cpp
+  trial_rows.cpp
 )
 target_include_directories(parkbot_records PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(SQLite3 REQUIRED)

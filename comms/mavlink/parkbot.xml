@@ -52,6 +52,16 @@
       <field type="uint16_t" name="items_total">Trash items in the world.</field>
       <field type="uint16_t" name="items_collected">Items in the bin.</field>
       <field type="uint16_t" name="items_driven_over">Items the detection zone has passed over.</field>
+      <extensions/>
+      <field type="uint16_t" name="items_detected">Of the items driven over, those detected while in view.</field>
+      <field type="uint16_t" name="items_picked_of_detected">Of the detected items, those picked up.</field>
+      <field type="uint16_t" name="false_detections">Detections with no trash in the camera's patch.</field>
+      <field type="uint16_t" name="distractors_picked">Non-trash objects (leaves, twigs, flowers) picked up.</field>
+      <field type="float" name="mission_s" units="s">Simulated time from leaving armed to the end of the mission.</field>
+      <field type="float" name="position_rms_m" units="m">RMS of the estimated minus the true position during the mission.</field>
+      <field type="float" name="crosstrack_rms_m" units="m">RMS distance of the true robot from the path leg it follows, during the mission.</field>
+      <field type="float" name="crosstrack_max_m" units="m">Largest such distance.</field>
+      <field type="uint8_t" name="mission_done">1 when the mission reached done, 0 when the simulation ended first.</field>
     </message>
     <message id="52004" name="PARKBOT_PLAN_DIGEST">
       <description>The robot's coverage plan digest; the station refuses to start when it differs from its own.</description>

@@ -9,7 +9,8 @@ namespace parkbot::comms::vehicle {
 
 RobotEndpoint::RobotEndpoint(link::MavlinkLink& link, mavlink::msg::Heartbeat own, Options options, QObject* parent)
     : QObject(parent), link_(link), heartbeat_(link, own, options.heartbeat, this), commands_(link, this),
-      missions_(link, options.mission, this)
+      missions_(link, options.mission, this),
+      params_(link, this)
 {
     clock_.start();
     connect(&heartbeat_, &HeartbeatService::heartbeatReceived, this,

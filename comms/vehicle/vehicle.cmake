@@ -31,4 +31,8 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mission_items.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mission_server.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mission_client.cpp
+  ${_pb_vehicle_inc}/field_fence.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/field_fence.cpp
+  ${_pb_vehicle_inc}/planner_parameters.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/planner_parameters.cpp
 )

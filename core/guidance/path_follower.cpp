@@ -35,6 +35,9 @@ PathFollower::PathFollower(std::vector<Point2> waypoints, const FollowerParamete
     for (const auto& [value, what] : positive)
         if (!(value > 0.0) || !std::isfinite(value))
             throw Error(std::string("path follower ") + what + " " + std::to_string(value) + " must be positive");
+    if (!(p_.pointTurnMaxYawRate_radps >= 0.0) || !std::isfinite(p_.pointTurnMaxYawRate_radps))
+        throw Error("path follower point-turn yaw rate " + std::to_string(p_.pointTurnMaxYawRate_radps) +
+                    " must be >= 0 (0: the maximum yaw rate)");
     cumulative_m_.push_back(0.0);
     for (std::size_t i = 1; i < waypoints_.size(); ++i)
         cumulative_m_.push_back(cumulative_m_.back() + distance_m(waypoints_[i - 1], waypoints_[i]));
@@ -108,8 +111,10 @@ GuidanceOutput PathFollower::update(Point2 position_m, double yaw_rad)
         if (mode_ == FollowerMode::PointTurn) {
             if (std::abs(alpha) > p_.alignedBelow_rad) {
                 out.mode = mode_;
-                out.yawRate_radps =
-                    std::clamp(p_.turnGain_per_s * alpha, -p_.maxYawRate_radps, p_.maxYawRate_radps);
+                const double limit = p_.pointTurnMaxYawRate_radps > 0.0
+                                         ? std::min(p_.pointTurnMaxYawRate_radps, p_.maxYawRate_radps)
+                                         : p_.maxYawRate_radps;
+                out.yawRate_radps = std::clamp(p_.turnGain_per_s * alpha, -limit, limit);
                 return out;
             }
             mode_ = FollowerMode::Following;

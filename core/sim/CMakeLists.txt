@@ -9,6 +9,7 @@ add_library(parkbot_sim STATIC
   camera_renderer.cpp
   rake_model.cpp
   sim_rig.cpp
+  trial_metrics.cpp
 )
 target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(parkbot_sim PUBLIC parkbot_core PRIVATE opencv_imgproc)

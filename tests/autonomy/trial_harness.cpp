@@ -2,17 +2,31 @@
 
 #include "parkbot/perception/colour_classifier.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
+#include "parkbot/sim/trial_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace parkbot::test {
 
+planning::PlannerParams trialPlanner()
+{
+    planning::PlannerParams p = autonomy::defaultMissionPlanner();
+    if (const char* cell = std::getenv("PARKBOT_TRIAL_CELL")) { // for experiments with the lane spacing
+        p.cell_m = std::atof(cell);
+        p.clearance_m = planning::kDefaultClearance_m + 0.5 * std::max(0.0, 0.3 - p.cell_m);
+    }
+    return p;
+}
+
 TrialOutcome runTrial(const Field& field, const TrialSetup& setup)
 {
-    const planning::CoveragePlan plan = planning::planCoverage(field, {});
+    const planning::CoveragePlan plan = planning::planCoverage(field, setup.planner);
     TrialOutcome out;
     out.planDigest = plan.report.digest;
     const auto& path = plan.waypoints_local;
+    out.path = path;
 
     sim::WorldParameters wp;
     wp.seed = setup.seed;
@@ -26,8 +40,8 @@ TrialOutcome runTrial(const Field& field, const TrialSetup& setup)
     autonomy::Autonomy robot(field, path, setup.config, std::make_unique<perception::ColourClassifier>(), rig);
     const safety::Geofence fence(field, setup.config.geofence);
 
-    double t = 0.0, lastHeartbeat = -1.0, sumPos2 = 0, sumXt2 = 0, sumTrueXt2 = 0;
-    long n = 0;
+    double t = 0.0, lastHeartbeat = -1.0;
+    sim::TrialMetrics metrics;
     bool started = false;
     autonomy::DriveCommand cmd;
     mission::MissionState previous = mission::MissionState::Idle;
@@ -59,8 +73,11 @@ TrialOutcome runTrial(const Field& field, const TrialSetup& setup)
                 rig.noteDetection(t);
                 ++out.detections;
                 out.thumbnailBytes = std::max(out.thumbnailBytes, std::get<autonomy::Detection>(e).thumbnailJpeg.size());
-            } else if (std::holds_alternative<autonomy::PickupReport>(e)) {
+                out.detectionEvents.push_back(std::get<autonomy::Detection>(e));
+            } else if (const auto* report = std::get_if<autonomy::PickupReport>(&e)) {
                 ++out.pickupReports;
+                out.nothingUnderRake += report->detail == "nothing under the rake" ? 1 : 0;
+                out.pickups.push_back(*report);
             } else if (std::holds_alternative<autonomy::FrameVerdict>(e)) {
                 ++out.frameVerdicts;
             } else if (const auto* line = std::get_if<autonomy::StatusLine>(&e)) {
@@ -83,26 +100,26 @@ TrialOutcome runTrial(const Field& field, const TrialSetup& setup)
             out.finished = true;
             break;
         }
-        const auto st = robot.status();
-        if (state == mission::MissionState::Running && st.pose.valid) {
-            const double e = distance_m(st.pose.position_m, rig.truth().position_m);
-            sumPos2 += e * e;
-            sumXt2 += st.crossTrack_m * st.crossTrack_m;
-            const Point2 a = path[st.leg], b = path[st.leg + 1];
-            const double trueXt = std::abs(cross((1.0 / distance_m(a, b)) * (b - a), rig.truth().position_m - a));
-            sumTrueXt2 += trueXt * trueXt;
-            out.trueCrossTrackMax_m = std::max(out.trueCrossTrackMax_m, trueXt);
-            ++n;
-        }
+        metrics.add(robot.status(), rig.truth().position_m, path);
         const auto check = fence.check(rig.truth().position_m, rig.truth().yaw_rad, 0.0);
-        out.worstBodyOutside_m = std::max(out.worstBodyOutside_m, -check.clearance_m);
+        if (-check.clearance_m > out.worstBodyOutside_m) {
+            out.worstBodyOutside_m = -check.clearance_m;
+            out.worstBodyOutsideAt_s = t;
+            out.worstBodyOutsideWhere_m = rig.truth().position_m;
+        }
     }
     out.duration_s = t;
+    out.pickupsTried = static_cast<int>(robot.status().pickupsTried);
+    out.pickupRetries = static_cast<int>(robot.status().pickupRetries);
     out.finalFailsafes = robot.mission().failsafes();
     out.score = rig.score();
-    out.positionRms_m = n ? std::sqrt(sumPos2 / double(n)) : 0;
-    out.crossTrackRms_m = n ? std::sqrt(sumXt2 / double(n)) : 0;
-    out.trueCrossTrackRms_m = n ? std::sqrt(sumTrueXt2 / double(n)) : 0;
+    out.items = rig.world().items();
+    out.drivenOverIds = rig.drivenOverIds();
+    out.detectedIds = rig.detectedIds();
+    out.positionRms_m = metrics.positionRms_m();
+    out.crossTrackRms_m = metrics.estimatedCrossTrackRms_m();
+    out.trueCrossTrackRms_m = metrics.crossTrackRms_m();
+    out.trueCrossTrackMax_m = metrics.crossTrackMax_m();
     return out;
 }
 

@@ -125,6 +125,7 @@ private slots:
     void gentleBendsAreDrivenWithoutStopping();
     void resumeContinuesFromTheLeg();
     void badPathsAreRefused();
+    void pointTurnsKeepTheirOwnYawRateLimit();
 };
 
 void TestGuidance::followsLanesOnTruePose()
@@ -194,6 +195,25 @@ void TestGuidance::badPathsAreRefused()
     } catch (const Error& e) {
         QVERIFY(std::string(e.what()).find("look-ahead") != std::string::npos);
     }
+}
+
+void TestGuidance::pointTurnsKeepTheirOwnYawRateLimit()
+{
+    // A right angle at (1, 0): facing east at the vertex the robot must turn in place to north.
+    FollowerParameters p;
+    p.pointTurnMaxYawRate_radps = 0.5;
+    PathFollower slow({{0, 0}, {1, 0}, {1, 1}}, p);
+    PathFollower fast({{0, 0}, {1, 0}, {1, 1}});
+    slow.update({0.99, 0.0}, 0.0);
+    fast.update({0.99, 0.0}, 0.0);
+    const GuidanceOutput s = slow.update({1.0, 0.0}, 0.0), f = fast.update({1.0, 0.0}, 0.0);
+    QCOMPARE(s.mode, FollowerMode::PointTurn);
+    QCOMPARE(f.mode, FollowerMode::PointTurn);
+    QCOMPARE(s.yawRate_radps, 0.5);
+    QCOMPARE(f.yawRate_radps, 1.0); // the default: the follower's maximum
+    QCOMPARE(s.speed_mps, 0.0);
+    p.pointTurnMaxYawRate_radps = -1;
+    QVERIFY_THROWS_EXCEPTION(Error, PathFollower({{0, 0}, {1, 0}}, p));
 }
 
 QTEST_GUILESS_MAIN(TestGuidance)

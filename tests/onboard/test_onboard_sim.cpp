@@ -2,10 +2,12 @@
 // (MavlinkLink over UDP, VehicleDirectory/VehicleSession): the robot plans, reports its plan
 // digest, is armed and started over MAVLink, runs the whole paper-field mission with its
 // camera, and reports detections, pickups and the simulation truth.
+#include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 #include "parkbot/comms/gnss/rtcm3.hpp"
+#include "parkbot/comms/vehicle/planner_parameters.hpp"
 #include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/comms/vehicle/vehicle_directory.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
@@ -101,7 +103,10 @@ void TestOnboardSim::wholeMissionOverMavlink()
 
     // The station plans the same field and compares digests before it starts the robot.
     const auto loaded = loadFieldFile(field.toStdString());
-    const std::string ours = planning::planCoverage(loaded.fields.at(0), {}).report.digest;
+    // (Before any fence the robot plans the --field file with its parameters' starting values: the
+    // mission's planner parameters after the trip through float32.)
+    const std::string ours =
+        planning::planCoverage(loaded.fields.at(0), vehicle::asSentOverMavlink(autonomy::defaultMissionPlanner())).report.digest;
     QTRY_VERIFY_WITH_TIMEOUT(seen.digest.has_value(), 5000);
     const std::string theirs(reinterpret_cast<const char*>(seen.digest->digest.data()), ours.size());
     QCOMPARE(theirs, ours);
@@ -138,7 +143,17 @@ void TestOnboardSim::wholeMissionOverMavlink()
     QVERIFY(seen.truth->items_driven_over >= 5);
     QVERIFY(seen.globalPositions > 10);
     QVERIFY(seen.verdicts > 1000);
-    QCOMPARE(seen.detections, seen.pickups);
+    // Every detection ends in a pickup report; a bounded retry (the item still in view) adds one
+    // report per extra attempt.
+    QVERIFY2(seen.pickups >= seen.detections && seen.pickups <= 3 * seen.detections,
+             qPrintable(QString("%1 pickups for %2 detections").arg(seen.pickups).arg(seen.detections)));
+    // The extensions of the truth: the stages nest, the figures are measured.
+    QVERIFY(seen.truth->items_detected <= seen.truth->items_driven_over);
+    QVERIFY(seen.truth->items_picked_of_detected <= seen.truth->items_detected);
+    QCOMPARE(int(seen.truth->mission_done), 1);
+    QVERIFY(seen.truth->mission_s > 100);
+    QVERIFY(seen.truth->position_rms_m > 0 && seen.truth->position_rms_m < 0.05);
+    QVERIFY(seen.truth->crosstrack_max_m >= seen.truth->crosstrack_rms_m);
     QVERIFY(seen.texts.join(QLatin1Char('\n')).contains(QStringLiteral("done: coverage complete")));
 }
 

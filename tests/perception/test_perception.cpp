@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <map>
@@ -36,6 +37,8 @@ RobotTruth lookingAt(const CameraRenderer& cam, Point2 target, double yaw)
 
 struct Scores {
     int trashFrames = 0, trashHits = 0, grassFrames = 0, grassFalse = 0, distractorFrames = 0, distractorFalse = 0;
+    int located = 0;              ///< trash frames with a location
+    double locationError2 = 0.0;  ///< sum of squared errors of the located item's position, m^2
     std::map<ItemKind, std::pair<int, int>> perKind; ///< hits, frames
 };
 
@@ -53,8 +56,17 @@ Scores scoreColourClassifier(std::uint64_t seed, const char* dumpDir = nullptr)
     for (const WorldItem& item : world.items()) {
         // The item somewhere in the patch, the robot at any heading.
         const Point2 jitter{random.uniform(-0.05, 0.05), random.uniform(-0.05, 0.05)};
-        const cv::Mat frame = cam.render(world, lookingAt(cam, item.position_m + jitter, random.uniform(-3, 3)));
+        const double yaw = random.uniform(-3, 3);
+        const cv::Mat frame = cam.render(world, lookingAt(cam, item.position_m + jitter, yaw));
         const bool trash = classifier.trashProbability(frame) >= 0.5;
+        if (trash && isTrash(item.kind) && classifier.lastTrashOffset()) {
+            // Where the blob says the item is, from the frame's centre (image up = forward).
+            const Point2 fwd{std::cos(yaw), std::sin(yaw)}, right{fwd.y, -fwd.x};
+            const cv::Point2d o = *classifier.lastTrashOffset();
+            const Point2 at = item.position_m + jitter + (0.3 * o.y) * fwd + (0.3 * o.x) * right;
+            ++s.located;
+            s.locationError2 += std::pow(distance_m(at, item.position_m), 2);
+        }
         if (dumpDir)
             cv::imwrite(std::string(dumpDir) + "/" + itemKindName(item.kind) + "-" + std::to_string(item.id) + ".png", frame);
         if (isTrash(item.kind)) {
@@ -93,6 +105,8 @@ private slots:
     void ruleRefusesBadParameters();
     void frameOfTheWrongSizeIsRefused();
     void colourClassifierSeesRenderedLitter();
+    void regressionWhiteLitterInShadeIsTrash();
+    void blobCutBySideEdgeOffCentreIsTheNextLanes();
     void worldIsDeterministicAndOnTheLawn();
     void rakeRemovesWhatItPicks();
 };
@@ -150,6 +164,8 @@ void TestPerception::colourClassifierSeesRenderedLitter()
         total.grassFalse += s.grassFalse;
         total.distractorFrames += s.distractorFrames;
         total.distractorFalse += s.distractorFalse;
+        total.located += s.located;
+        total.locationError2 += s.locationError2;
         for (const auto& [k, v] : s.perKind) {
             total.perKind[k].first += v.first;
             total.perKind[k].second += v.second;
@@ -159,8 +175,57 @@ void TestPerception::colourClassifierSeesRenderedLitter()
         qInfo("%-10s %d of %d frames called trash", itemKindName(k).c_str(), v.first, v.second);
     qInfo("trash %d/%d, empty lawn false %d/%d, distractors false %d/%d", total.trashHits, total.trashFrames,
           total.grassFalse, total.grassFrames, total.distractorFalse, total.distractorFrames);
-    QVERIFY(total.trashHits >= 0.8 * total.trashFrames);
+    const double locationRms_m = std::sqrt(total.locationError2 / std::max(1, total.located));
+    qInfo("located %d trash frames, position RMS %.4f m", total.located, locationRms_m);
+    QVERIFY(total.trashHits >= 0.9 * total.trashFrames);
     QVERIFY(total.grassFalse <= 0.05 * total.grassFrames);
+    // Leaves and twigs have tell-tale colours and shapes; a white flower is a bottle cap to it.
+    QVERIFY(total.perKind[ItemKind::Leaf].first + total.perKind[ItemKind::Twig].first <= 3);
+    QVERIFY(total.distractorFalse <= 0.25 * total.distractorFrames);
+    QCOMPARE(total.located, total.trashHits);
+    QVERIFY(locationRms_m < 0.02);
+}
+
+void TestPerception::regressionWhiteLitterInShadeIsTrash()
+{
+    // Bug: "pale" needed a brightness above 140, so a white cup in tree shade (45 % light, about
+    // 110) was not seen at all. Now paleness is judged on saturation, whatever the light.
+    WorldParameters wp;
+    wp.trashCount = 0;
+    wp.distractorCount = 0;
+    const SimWorld world(lawn(), wp);
+    CameraRenderer cam({}, RandomSource(3, 7));
+    const Point2 shade = world.trees().at(0).centre_m + world.shadowOffset_m();
+    QVERIFY(world.treeLight(shade) < 0.5);
+    cv::Mat frame = cam.render(world, lookingAt(cam, shade, 0.4));
+    ColourClassifier c;
+    QVERIFY(c.trashProbability(frame) < 0.5); // shaded lawn alone is not trash
+    cv::circle(frame, {150, 150}, 45, cv::Scalar(110, 110, 112), cv::FILLED); // a 9 cm white cup in shade
+    QVERIFY(c.trashProbability(frame) > 0.5);
+    QVERIFY(c.lastTrashOffset());
+    QVERIFY(std::abs(c.lastTrashOffset()->x) < 0.02 && std::abs(c.lastTrashOffset()->y) < 0.02);
+}
+
+void TestPerception::blobCutBySideEdgeOffCentreIsTheNextLanes()
+{
+    // A patch that shows only the edge of an item whose centre lies beyond the rake's reach must
+    // not trigger here (regression: it made the rake find nothing, three times); the lane next
+    // to it passes over the item.
+    WorldParameters wp;
+    wp.trashCount = 0;
+    wp.distractorCount = 0;
+    const SimWorld world(lawn(), wp);
+    CameraRenderer cam({}, RandomSource(4, 7));
+    const cv::Mat lawnFrame = cam.render(world, lookingAt(cam, {20, 5}, 1.0));
+    ColourClassifier c;
+    cv::Mat edge = lawnFrame.clone();
+    cv::rectangle(edge, {262, 100}, {299, 200}, cv::Scalar(235, 235, 235), cv::FILLED); // napkin's edge
+    QVERIFY(c.trashProbability(edge) < 0.5);
+    QVERIFY(c.lastReport().offLane >= 1);
+    cv::Mat centred = lawnFrame.clone();
+    cv::rectangle(centred, {200, 100}, {299, 200}, cv::Scalar(235, 235, 235), cv::FILLED); // mostly in view
+    QVERIFY(c.trashProbability(centred) > 0.5);
+    QVERIFY(c.lastTrashOffset() && c.lastTrashOffset()->x > 0.2);
 }
 
 void TestPerception::worldIsDeterministicAndOnTheLawn()

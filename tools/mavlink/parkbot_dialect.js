@@ -19,18 +19,26 @@ function loadDialect(xmlPath = path.join(__dirname, '..', '..', 'comms', 'mavlin
   });
   const registry = {};
   const magic = {};
+  const xmlText = fs.readFileSync(xmlPath, 'utf8');
   for (const m of doc.mavlink.messages[0].message) {
     const id = Number(m.$.id);
     const name = m.$.name;
-    // Extensions: fields after an <extensions/> marker (none in the dialect so far, kept for completeness).
+    // Extensions: the fields after an <extensions/> marker. xml2js does not keep the order of
+    // different elements, so the marker's place is read from the message's own text.
+    const block = new RegExp(`<message id="${id}"[^]*?</message>`).exec(xmlText)[0];
+    const afterMarker = block.includes('<extensions/>') ? block.split('<extensions/>')[1] : '';
+    const extensionNames = new Set([...afterMarker.matchAll(/<field [^>]*name="([a-z0-9_]+)"/g)].map(x => x[1]));
     const fields = (m.field || []).map((f, index) => {
       const match = /^([a-z0-9_]+)(?:\[(\d+)\])?$/.exec(f.$.type);
       const itemType = match[1];
       const arrayLength = match[2] ? Number(match[2]) : 0;
-      return { index, name: f.$.name, itemType, arrayLength, extension: false,
+      return { index, name: f.$.name, itemType, arrayLength, extension: extensionNames.has(f.$.name),
         fieldSize: SIZES[itemType], source: { name: f.$.name, type: f.$.type } };
     });
-    const ordered = [...fields].sort((a, b) => (b.fieldSize - a.fieldSize) || (a.index - b.index));
+    // Base fields sorted by element size (stable), then the extensions in XML order.
+    const ordered = [...fields.filter(f => !f.extension)]
+      .sort((a, b) => (b.fieldSize - a.fieldSize) || (a.index - b.index))
+      .concat(fields.filter(f => f.extension));
     let offset = 0;
     const packetFields = ordered.map(f => {
       const pf = new MavLinkPacketField(f.name, f.name, offset, f.extension, f.fieldSize,

@@ -15,11 +15,13 @@
 #include "parkbot/mission/mission_state_machine.hpp"
 #include "parkbot/perception/classifier.hpp"
 #include "parkbot/perception/decision_rule.hpp"
+#include "parkbot/planning/coverage_planner.hpp"
 #include "parkbot/safety/geofence.hpp"
 #include "parkbot/safety/safety_monitors.hpp"
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -31,6 +33,13 @@ enum class Localizer { Ekf, PaperTwoFix };
 /// consecutive frames (1 s at 10 frames/s), and the 0.3 m patch passes over a 3 cm cap in
 /// (0.3 + 0.03) / v seconds, so v must stay below about 0.3 m/s.
 PARKBOT_CORE_EXPORT guidance::FollowerParameters defaultMissionFollower();
+
+/// The planner parameters a litter-picking mission is planned with: lanes 0.27 m apart, 3 cm
+/// narrower than the 0.3 m camera patch, so the follower's centimetres of cross-track error leave
+/// no strip unseen between lanes (measured: autonomy_bench --trial, docs/benchmarks.md); the
+/// clearance grows by half the difference so the outer lanes stay as far from the edges as 0.3 m
+/// cells put them (the geofence's slack is computed for that).
+PARKBOT_CORE_EXPORT planning::PlannerParams defaultMissionPlanner();
 
 struct AutonomyConfig {
     Localizer localizer = Localizer::Ekf;
@@ -46,6 +55,31 @@ struct AutonomyConfig {
     /// the estimator gets its heading (start with the robot facing into the field).
     double alignCreep_m = 0.6;
     double alignSpeed_mps = 0.2;
+    /// Pickup. After a trigger the robot stops and drives straight, forwards or back, until the
+    /// patch centre (where the rake works) is over the item: where the classifier located it in
+    /// the last frame, or without a location the middle of the patch centres of the frames that
+    /// triggered (the rule's window lags the item by about 10 frames).
+    double cameraPatch_m = 0.3;             ///< side of the camera's patch (to place a located item)
+    double pickupApproachSpeed_mps = 0.08;  ///< speed limit while lining the rake up
+    double pickupApproachGain_per_s = 1.5;  ///< speed per metre of along-track error
+    double pickupAlignTolerance_m = 0.012;  ///< lined up within this, along the heading
+    double pickupMaxShift_m = 0.35;         ///< never drive further than this to line up
+    double pickupApproachTimeout_s = 8.0;   ///< rake where it stands after this long
+    /// Rake cycles per detection, the first included. After each cycle the robot, still stopped,
+    /// looks again for `lookAgainFrames` frames; when most of them still show trash (the item
+    /// missed, or another under the one picked) it lines up on it again and rakes again.
+    int maxPickupAttempts = 3;
+    int lookAgainFrames = 5;
+    /// Once a pickup ends with a miss, a blob located this close to where it aimed is that item
+    /// again (left behind: rooted, too large) and does not count as trash; without locations frames
+    /// are not looked at until the patch has moved one patch side past it.
+    double settledRadius_m = 0.12;
+    /// The patch is 0.3-0.6 m ahead of the robot, so the first 0.3 m of a lane after a point turn
+    /// would never be seen. Before a leg at least laneStartMinLeg_m long the robot backs up this
+    /// far (less where the geofence would come within laneStartFenceMargin_m), then drives it.
+    double laneStartBackUp_m = 0.3;
+    double laneStartMinLeg_m = 0.6;
+    double laneStartFenceMargin_m = 0.05;
     double lowBattery_percent = 15.0;
     double batteryRecovered_percent = 20.0;
     std::size_t maxQueuedEvents = 10000; ///< oldest frame verdicts are dropped first beyond this
@@ -71,6 +105,7 @@ struct AutonomyStatus {
     double battery_percent = 100.0;
     std::uint32_t frames = 0, detections = 0, pickupsTried = 0, pickupsSucceeded = 0;
     std::size_t droppedEvents = 0;
+    std::uint32_t pickupRetries = 0; ///< rake cycles after the first at the same detection
 };
 
 class PARKBOT_CORE_EXPORT Autonomy {
@@ -102,7 +137,22 @@ public:
     const std::string& classifierName() const { return classifierName_; }
 
 private:
+    /// Where a pickup is: lining up, raking, or looking again after a cycle that missed.
+    enum class PickupPhase { None, Approach, Raking, LookAgain };
+
     void note(double t_s, const mission::Transition& t);
+    /// The patch centre for a pose estimate, and a located item's position for that pose.
+    Point2 patchCentre(const localization::PoseEstimate& pose) const;
+    std::optional<Point2> locatedItem(const localization::PoseEstimate& pose) const;
+    /// True when a blob at `item` (or, unlocated, a patch at `patch`) is a finished pickup's item.
+    bool isSettled(std::optional<Point2> item, Point2 patch) const;
+    void beginApproach(double t_s, Point2 target_m);
+    /// The longest part of a straight move by shift_m (signed, along yaw) after which the robot,
+    /// moving at speed_mps and at rest, is still judged inside the geofence with the margin.
+    double fenceSafeShift(const localization::PoseEstimate& pose, double shift_m, double speed_mps) const;
+    DriveCommand stepPickup(double t_s);
+    void lookAgain(double t_s, double pTrash);
+    void finishPickup(double t_s);
     void push(AutonomyEvent e);
     void updateFailsafes(double t_s);
 
@@ -131,6 +181,24 @@ private:
     double lastStep_s_ = -1.0;
     double alignCreptSoFar_m_ = 0.0;
     bool alignFailedReported_ = false;
+
+    PickupPhase phase_ = PickupPhase::None;
+    bool approachMayDrive_ = true;     ///< triggered on a straight leg (not in a point turn)
+    bool returningToStart_ = false;    ///< backing to the path's start after the heading creep
+    bool returnedToStart_ = false;
+    double returnedSoFar_m_ = 0.0;     ///< backed so far towards the start (commanded)
+    std::size_t backedUpLeg_ = static_cast<std::size_t>(-1); ///< the leg whose start was last backed over
+    bool backingUp_ = false;
+    double backUpTo_m_ = 0.0;          ///< along the leg, from its start (negative: behind it)
+    Point2 pickupTarget_m_;            ///< where the rake should go, local ENU
+    double approachStarted_s_ = 0.0;
+    int attempts_ = 0;                 ///< rake cycles for the current detection
+    int lookFrames_ = 0, lookTrash_ = 0;
+    std::optional<Point2> lookLocated_m_;
+    std::uint32_t pickupRetries_ = 0;
+    bool lastCycleSucceeded_ = false;
+    std::deque<Point2> windowPatches_m_; ///< patch centres of the frames in the rule's window
+    std::deque<Point2> settled_m_;       ///< targets of finished pickups (most recent last)
 };
 
 } // namespace parkbot::autonomy

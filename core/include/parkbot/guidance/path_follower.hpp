@@ -23,6 +23,9 @@ struct FollowerParameters {
     double alignedBelow_rad = 0.03;       ///< a point turn ends below this heading error
     double arrivalTolerance_m = 0.03;     ///< a vertex counts as reached within this (along the leg)
     double minSpeed_mps = 0.05;           ///< creep speed for the last centimetres before a vertex
+    /// Yaw-rate limit in point turns; 0 = maxYawRate_radps. The mission slows its turns so the
+    /// camera's patch, sweeping an arc ahead, keeps litter in view for the decision rule's frames.
+    double pointTurnMaxYawRate_radps = 0.0;
 };
 
 enum class FollowerMode { Following, PointTurn, Done };
@@ -53,6 +56,7 @@ public:
     double pathLength_m() const { return cumulative_m_.back(); }
     bool done() const { return mode_ == FollowerMode::Done; }
     const std::vector<Point2>& waypoints() const { return waypoints_; }
+    const FollowerParameters& parameters() const { return p_; }
 
 private:
     bool cornerNeedsPointTurn(std::size_t leg) const;

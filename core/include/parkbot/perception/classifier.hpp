@@ -8,6 +8,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <optional>
 #include <string>
 
 namespace parkbot::perception {
@@ -23,6 +24,11 @@ public:
     virtual double trashProbability(const cv::Mat& frameBgr) = 0;
     /// Name and version for the trial record, e.g. "colour-v1".
     virtual std::string name() const = 0;
+    /// Where the trash scored in the last frame lies, from the frame's centre as a share of its
+    /// side: x towards the image's right, y towards its top (the robot's forward direction), each
+    /// in [-0.5, 0.5]. Empty when the classifier cannot say (a whole-frame CNN) or saw none.
+    /// The autonomy uses it to put the rake over the item rather than where the patch was.
+    virtual std::optional<cv::Point2d> lastTrashOffset() const { return std::nullopt; }
 };
 
 /// Throws parkbot::Error unless frame is 300 x 300 CV_8UC3.

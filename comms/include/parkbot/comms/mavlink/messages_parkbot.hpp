@@ -108,6 +108,15 @@ struct ParkbotSimTruth {
     std::uint16_t items_total = 0;
     std::uint16_t items_collected = 0;
     std::uint16_t items_driven_over = 0;
+    std::uint16_t items_detected = 0;           ///< of those driven over
+    std::uint16_t items_picked_of_detected = 0; ///< of those detected
+    std::uint16_t false_detections = 0;
+    std::uint16_t distractors_picked = 0;
+    float mission_s = 0;        ///< s of simulated time, leaving armed to the end
+    float position_rms_m = 0;   ///< estimate minus truth, during the mission
+    float crosstrack_rms_m = 0; ///< true robot from its path leg, during the mission
+    float crosstrack_max_m = 0;
+    std::uint8_t mission_done = 0; ///< 1 done, 0 the simulation ended first
 
     template <class V> void visit(V& v)
     {
@@ -121,6 +130,16 @@ struct ParkbotSimTruth {
         v("items_total", items_total);
         v("items_collected", items_collected);
         v("items_driven_over", items_driven_over);
+        v.extensions(); // added in dialect 0.2: older stations read the base fields
+        v("items_detected", items_detected);
+        v("items_picked_of_detected", items_picked_of_detected);
+        v("false_detections", false_detections);
+        v("distractors_picked", distractors_picked);
+        v("mission_s", mission_s);
+        v("position_rms_m", position_rms_m);
+        v("crosstrack_rms_m", crosstrack_rms_m);
+        v("crosstrack_max_m", crosstrack_max_m);
+        v("mission_done", mission_done);
     }
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The robot's side of the link, for parkbot-onboard: its heartbeat, the station watch
 // (station lost after the loss timeout: the onboard safety layer decides what to do),
-// command execution, mission/fence reception, stream rates (SET_MESSAGE_INTERVAL), and
+// command execution, mission/fence reception, parameters, stream rates (SET_MESSAGE_INTERVAL), and
 // telemetry sending. A composition of the protocol classes, each reachable for its own
 // settings — no protocol logic lives here.
 
@@ -9,6 +9,7 @@
 #include "parkbot/comms/vehicle/command_receiver.hpp"
 #include "parkbot/comms/vehicle/heartbeat_service.hpp"
 #include "parkbot/comms/vehicle/mission_server.hpp"
+#include "parkbot/comms/vehicle/param_protocol.hpp"
 #include "parkbot/comms/vehicle/stream_rates.hpp"
 
 #include <QElapsedTimer>
@@ -33,6 +34,7 @@ public:
     HeartbeatService& heartbeat() { return heartbeat_; }
     CommandReceiver& commands() { return commands_; }
     MissionServer& missions() { return missions_; }
+    ParamServer& params() { return params_; }
     StreamRates& rates() { return rates_; }
     bool stationAlive() const { return stationAlive_; }
 
@@ -60,6 +62,7 @@ private:
     HeartbeatService heartbeat_;
     CommandReceiver commands_;
     MissionServer missions_;
+    ParamServer params_;
     StreamRates rates_;
     QElapsedTimer clock_;
     bool stationAlive_ = false;

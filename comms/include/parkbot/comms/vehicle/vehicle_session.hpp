@@ -36,6 +36,7 @@ public:
     VehicleSession(link::MavlinkLink& link, std::uint8_t sysid, std::uint8_t compid, QObject* parent = nullptr);
 
     std::uint8_t sysid() const { return sysid_; }
+    std::uint8_t compid() const { return compid_; }
     const VehicleState& state() const { return state_; }
     CommandSender& commands() { return commands_; }
     MissionClient& missions() { return missions_; }

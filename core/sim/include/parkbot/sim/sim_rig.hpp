@@ -81,6 +81,9 @@ public:
     const SimWorld& world() const { return world_; }
     double now_s() const { return robot_.truth().t_s; }
     TrialScore score() const;
+    /// Ids of the litter the patch passed over / that had a detection while in view (for reports).
+    const std::set<int>& drivenOverIds() const { return drivenOver_; }
+    const std::set<int>& detectedIds() const { return detected_; }
     const GnssReceiverSim& receiver() const { return gnss_; }
 
 private:

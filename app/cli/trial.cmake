@@ -1,0 +1,2 @@
+# The whole-trial subcommand: parkbot trial (station logic in comms/station, records in app/records).
+target_sources(parkbot PRIVATE ${CMAKE_CURRENT_LIST_DIR}/cmd_trial.cpp)

@@ -1,0 +1,237 @@
+#include "hardware_mission_runner.hpp"
+
+#include "command_bridge.hpp"
+#include "gnss_fix_conversion.hpp"
+
+#include "parkbot/comms/mavlink/messages_common.hpp"
+#include "parkbot/core/error.hpp"
+#include "parkbot/perception/colour_classifier.hpp"
+
+#include <QTextStream>
+
+namespace parkbot::onboard {
+
+namespace msg = comms::mavlink::msg;
+using mission::MissionState;
+
+namespace {
+
+constexpr int kTickInterval_ms = 20;       ///< 50 Hz control loop
+constexpr double kCameraQuietAfter_s = 2.0; ///< no frame for this long: the camera has stopped
+constexpr double kGnssQuietAfter_s = 5.0;   ///< no byte / no fix from the receiver for this long
+
+// Severities of STATUSTEXT (MAV_SEVERITY).
+constexpr std::uint8_t kCritical = 2, kError = 3, kWarning = 4, kInfo = 6;
+
+} // namespace
+
+HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, const Field& field,
+                                             comms::link::MavlinkLink& link, QObject* parent)
+    : QObject(parent)
+    , options_(options)
+    , field_(field)
+    , endpoint_(link, robotHeartbeat())
+    , planning_(endpoint_, field)
+    , bridge_(comms::LinkUrl::parse(options_.actuator.toStdString()), [this] { return now_s(); })
+    , gnss_(comms::LinkUrl::parse(options_.gnss.toStdString()))
+    , camera_(options_.camera)
+    , telemetry_(endpoint_, link, field_)
+    , rtcm_(link)
+{
+    clock_.start();
+    buildAutonomy();
+    // A new fence or planner parameters from the station only while idle: nothing of a mission
+    // is lost by starting afresh, and the estimator finds its pose again from the next fixes.
+    planning_.setChangeAllowed([this] { return autonomy_->mission().state() == MissionState::Idle; });
+    connect(&planning_, &OnboardPlanning::planChanged, this, &HardwareMissionRunner::adoptPlan);
+    installMissionCommands(endpoint_.commands(), [this](mission::Command c) { return autonomy_->command(now_s(), c); });
+
+    connect(&bridge_, &ActuatorBridge::odometry, this,
+            [this](const localization::OdometrySample& s) { autonomy_->addOdometry(s); });
+    connect(&bridge_, &ActuatorBridge::gyro, this, [this](const localization::GyroSample& s) { autonomy_->addGyro(s); });
+    connect(&bridge_, &ActuatorBridge::battery, this,
+            [this](double percent, double) { autonomy_->batteryLevel(now_s(), percent); });
+    connect(&bridge_, &ActuatorBridge::eStopPressed, this, [this] {
+        report(kCritical, QStringLiteral("e-stop button pressed on the robot"));
+        autonomy_->command(now_s(), mission::Command::EStop);
+    });
+    connect(&bridge_, &ActuatorBridge::fault, this, [this](const QString& code, const QString& text) {
+        report(kError, QStringLiteral("bridge fault %1: %2").arg(code, text));
+    });
+    connect(&bridge_, &ActuatorBridge::problem, this, [this](const QString& m) { report(kWarning, m); });
+
+    connect(&gnss_, &gnss::GnssReceiver::fixReceived, this, &HardwareMissionRunner::onFix);
+    // Corrections relayed by the station go to the receiver, whole messages only.
+    connect(&rtcm_, &comms::vehicle::RtcmReceiver::rtcm, &gnss_, &gnss::GnssReceiver::writeCorrections);
+
+    connect(&camera_, &CameraSource::frame, this, [this](const cv::Mat& bgr, quint64) { onFrame(bgr); });
+    connect(&camera_, &CameraSource::stopped, this, [this](const QString& m) {
+        cameraStopped_ = true;
+        report(kCritical, m);
+        pauseForDevice(QStringLiteral("camera stopped"));
+    });
+
+    timer_.setInterval(kTickInterval_ms);
+    timer_.setTimerType(Qt::PreciseTimer);
+    connect(&timer_, &QTimer::timeout, this, &HardwareMissionRunner::tick);
+}
+
+void HardwareMissionRunner::buildAutonomy()
+{
+    autonomy::AutonomyConfig config;
+    config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
+    autonomy_ = std::make_unique<autonomy::Autonomy>(field_, planning_.plan().waypoints_local, config,
+                                                     std::make_unique<perception::ColourClassifier>(), bridge_);
+}
+
+void HardwareMissionRunner::adoptPlan()
+{
+    field_ = planning_.field();
+    buildAutonomy();
+}
+
+HardwareMissionRunner::~HardwareMissionRunner()
+{
+    camera_.stop();
+    gnss_.stop();
+}
+
+void HardwareMissionRunner::start()
+{
+    // The GNSS receiver says at once (synchronously) whether its serial port opened.
+    QString gnssProblem;
+    bool gnssOpened = false;
+    const auto onProblem = connect(&gnss_, &gnss::GnssReceiver::problem, this, [&](const QString& m) { gnssProblem = m; });
+    const auto onOpened = connect(&gnss_, &gnss::GnssReceiver::opened, this, [&](const QString&) { gnssOpened = true; });
+    gnss_.start();
+    disconnect(onProblem);
+    disconnect(onOpened);
+    if (!gnssOpened)
+        throw Error("GNSS " + (gnssProblem.isEmpty() ? options_.gnss + QStringLiteral(": cannot open") : gnssProblem).toStdString());
+    connect(&gnss_, &gnss::GnssReceiver::problem, this, [this](const QString& m) { report(kWarning, QStringLiteral("GNSS ") + m); });
+    bridge_.open();
+    camera_.open();
+
+    const double t = now_s();
+    lastFrame_s_ = lastFix_s_ = lastGnssBytes_s_ = t;
+    endpoint_.start();
+    camera_.start();
+    timer_.start();
+    endpoint_.statusText(kInfo, QStringLiteral("parkbot-onboard: %1, %2 waypoints, plan %3")
+                                    .arg(QString::fromStdString(field_.name()))
+                                    .arg(planning_.plan().waypoints_local.size())
+                                    .arg(QString::fromStdString(planning_.plan().report.digest)));
+}
+
+void HardwareMissionRunner::onFix(const gnss::GnssFix& fix)
+{
+    const double t = now_s();
+    if (const auto local = toLocalizationFix(fix, field_.frame(), t)) {
+        lastFix_s_ = t;
+        autonomy_->addGnss(*local);
+    }
+}
+
+void HardwareMissionRunner::onFrame(const cv::Mat& bgr)
+{
+    lastFrame_s_ = now_s();
+    if (autonomy_->wantsFrames())
+        autonomy_->addFrame(lastFrame_s_, bgr);
+}
+
+void HardwareMissionRunner::tick()
+{
+    const double t = now_s();
+    if (endpoint_.stationAlive())
+        autonomy_->stationHeartbeat(t);
+    const autonomy::DriveCommand command = autonomy_->step(t);
+    followEStop();
+    bridge_.setDrive(command);
+    telemetry_.publishEvents(autonomy_->takeEvents());
+    const autonomy::AutonomyStatus status = autonomy_->status();
+    telemetry_.updateHeartbeat(status);
+    telemetry_.publishStatus(status);
+    checkDevices(t);
+    if (t - lastPlanReport_s_ >= 2.0) {
+        if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) // a status line every 2 s on stderr
+            qWarning("t %.1f state %s failsafes %s station %d bridge %s", t,
+                     mission::missionStateName(status.state).c_str(), mission::failsafeNames(status.failsafes).c_str(),
+                     int(endpoint_.stationAlive()), bridge_.silent() ? "silent" : "ok");
+        planning_.reportDigest();
+        lastPlanReport_s_ = t;
+    }
+}
+
+void HardwareMissionRunner::followEStop()
+{
+    // The e-stop (operator, robot button or any other source) goes to the bridge as ESTP, which
+    // latches the motors off there too; a reset releases it.
+    const bool eStopped = autonomy_->mission().state() == MissionState::EStopped;
+    if (eStopped != eStopSent_) {
+        eStopSent_ = eStopped;
+        bridge_.setEStop(eStopped);
+    }
+}
+
+void HardwareMissionRunner::checkDevices(double t)
+{
+    if (!cameraStopped_) {
+        const bool quiet = t - lastFrame_s_ > kCameraQuietAfter_s;
+        if (quiet && !cameraQuiet_) {
+            report(kCritical, camera_.describe() + QStringLiteral(": no frame for %1 s").arg(kCameraQuietAfter_s));
+            pauseForDevice(QStringLiteral("no camera frames"));
+        } else if (!quiet && cameraQuiet_) {
+            report(kInfo, camera_.describe() + QStringLiteral(": frames again"));
+        }
+        cameraQuiet_ = quiet;
+    }
+    const std::uint64_t bytes = gnss_.stats().bytes_in;
+    if (bytes != gnssBytesSeen_) {
+        gnssBytesSeen_ = bytes;
+        lastGnssBytes_s_ = t;
+    }
+    const bool quiet = t - lastGnssBytes_s_ > kGnssQuietAfter_s;
+    if (quiet != gnssQuiet_) {
+        gnssQuiet_ = quiet;
+        if (!quiet)
+            lastFix_s_ = t; // the receiver is back: give it time for a fix before calling it fixless
+        report(quiet ? kCritical : kInfo,
+               QStringLiteral("GNSS %1: ").arg(options_.gnss) +
+                   (quiet ? QStringLiteral("no data for %1 s (receiver off, wrong port or baud rate?)").arg(kGnssQuietAfter_s)
+                          : QStringLiteral("data again")));
+    }
+    const bool noFix = !quiet && t - lastFix_s_ > kGnssQuietAfter_s;
+    if (noFix != gnssNoFix_) {
+        gnssNoFix_ = noFix;
+        report(noFix ? kWarning : kInfo, QStringLiteral("GNSS %1: ").arg(options_.gnss) +
+                                             (noFix ? QStringLiteral("data but no position fix for %1 s").arg(kGnssQuietAfter_s)
+                                                    : QStringLiteral("position fixes again")));
+    }
+    if (bridge_.silent())
+        pauseForDevice(QStringLiteral("actuator bridge silent"));
+}
+
+void HardwareMissionRunner::pauseForDevice(const QString& why)
+{
+    // Without its eyes or its wheels' feedback the robot must not carry on: the operator decides.
+    if (autonomy_->mission().state() != MissionState::Running)
+        return;
+    const mission::Transition tr = autonomy_->command(now_s(), mission::Command::Pause);
+    if (tr.accepted)
+        report(kCritical, why + QStringLiteral(": mission paused"));
+}
+
+void HardwareMissionRunner::report(std::uint8_t severity, const QString& message)
+{
+    const double t = now_s();
+    const auto it = lastReported_s_.constFind(message);
+    if (it != lastReported_s_.constEnd() && t - *it < 5.0)
+        return;
+    if (lastReported_s_.size() > 256) // messages quoting refused lines are all different: forget old ones
+        lastReported_s_.removeIf([t](QHash<QString, double>::iterator old) { return t - old.value() >= 5.0; });
+    lastReported_s_.insert(message, t);
+    QTextStream(stderr) << "parkbot-onboard: " << message << Qt::endl;
+    endpoint_.statusText(severity, message);
+}
+
+} // namespace parkbot::onboard
