@@ -9,6 +9,7 @@
 
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/station/onboard_process.hpp"
 #include "parkbot/comms/station/trial_supervisor.hpp"
 #include "parkbot/comms/vehicle/mav_enums.hpp"
@@ -201,7 +202,7 @@ int trialCommand(const QStringList& args)
         records::Database database(dbPath.toStdString());
 
         const bool simulated = !parser.isSet(link);
-        const quint16 port = simulated ? comms::station::OnboardProcess::freeLoopbackUdpPort() : 0;
+        const quint16 port = simulated ? comms::link::UdpTransport::freeLoopbackPort() : 0;
         const QString url = simulated ? QStringLiteral("udp://:%1").arg(port) : parser.value(link);
         comms::link::MavlinkLink mavlink(url, comms::vehicle::kStationSysid, comms::vehicle::kStationCompid);
         QObject::connect(&mavlink, &comms::link::MavlinkLink::problem,

@@ -169,7 +169,7 @@ void SimMissionRunner::tick()
     if (k <= 0)
         simBudget_s_ = 0;
     if (wall_s - lastPlanReport_s_ >= 2.0) {
-        if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) // a status line every 2 s on stderr
+        if (debug_) // a status line every 2 s on stderr
             qWarning("t %.1f state %s failsafes %s station %d", rig_->now_s(),
                      mission::missionStateName(autonomy_->mission().state()).c_str(),
                      mission::failsafeNames(autonomy_->mission().failsafes()).c_str(), int(endpoint_.stationAlive()));
@@ -216,11 +216,10 @@ bool SimMissionRunner::stepOnce()
     for (const auto& e : events)
         if (std::holds_alternative<autonomy::Detection>(e))
             rig_->noteDetection(t);
-    if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) { // state and failsafe changes, simulated time
-        static std::uint32_t lastFailsafes = 0;
-        if (autonomy_->mission().failsafes() != lastFailsafes) {
-            lastFailsafes = autonomy_->mission().failsafes();
-            qWarning("t %.2f failsafes %s", t, mission::failsafeNames(lastFailsafes).c_str());
+    if (debug_) { // state and failsafe changes, simulated time
+        if (autonomy_->mission().failsafes() != debugFailsafes_) {
+            debugFailsafes_ = autonomy_->mission().failsafes();
+            qWarning("t %.2f failsafes %s", t, mission::failsafeNames(debugFailsafes_).c_str());
         }
         for (const auto& e : events)
             if (const auto* change = std::get_if<autonomy::MissionChange>(&e))

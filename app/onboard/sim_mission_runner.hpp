@@ -73,6 +73,9 @@ private:
     double missionStart_s_ = -1.0; ///< simulated time the mission started (left armed)
     double doneAt_s_ = -1.0;       ///< wall time the trial ended
     int truthReports_ = 0;
+    /// PARKBOT_ONBOARD_DEBUG: status lines on stderr (read once: stepOnce runs thousands of times a second).
+    const bool debug_ = qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG");
+    std::uint32_t debugFailsafes_ = 0; ///< the failsafes last printed
 };
 
 } // namespace parkbot::onboard

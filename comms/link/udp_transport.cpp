@@ -138,4 +138,12 @@ void UdpTransport::write(const QByteArray& frame)
             emit dropped(frame.size());
 }
 
+quint16 UdpTransport::freeLoopbackPort()
+{
+    QUdpSocket s;
+    if (!s.bind(QHostAddress::LocalHost, 0))
+        return 0;
+    return s.localPort();
+}
+
 } // namespace parkbot::comms::link

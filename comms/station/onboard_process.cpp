@@ -4,7 +4,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QStandardPaths>
-#include <QUdpSocket>
 
 namespace parkbot::comms::station {
 
@@ -54,14 +53,6 @@ QString OnboardProcess::findOnboardExecutable()
     if (QFileInfo(beside).isExecutable())
         return beside;
     return QStandardPaths::findExecutable(QStringLiteral("parkbot-onboard"));
-}
-
-quint16 OnboardProcess::freeLoopbackUdpPort()
-{
-    QUdpSocket s;
-    if (!s.bind(QHostAddress::LocalHost, 0))
-        return 0;
-    return s.localPort();
 }
 
 void OnboardProcess::start(quint16 stationPort)

@@ -3,6 +3,7 @@
 // in a real SQLite file; and the ways a trial goes wrong (the robot killed mid-run, no robot,
 // bad input), each a clear message and a completed record.
 #include "parkbot/autonomy/autonomy.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/vehicle/field_fence.hpp"
 #include "parkbot/comms/vehicle/planner_parameters.hpp"
 #include "parkbot/field/field_io.hpp"
@@ -17,7 +18,6 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QUdpSocket>
 
 #include <sqlite3.h>
 
@@ -200,10 +200,7 @@ void TestCliTrial::interruptAbortsTheRobotAndCompletesTheRecord()
 void TestCliTrial::noRobotOnTheLink()
 {
     QTemporaryDir dir;
-    QUdpSocket probe;
-    probe.bind(QHostAddress::LocalHost, 0);
-    const quint16 port = probe.localPort();
-    probe.close();
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
     const auto r = test::runParkbot({QStringLiteral("trial"), test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")),
                                      QStringLiteral("--link"), QStringLiteral("udp://:%1").arg(port), QStringLiteral("--robot-wait"),
                                      QStringLiteral("1"), QStringLiteral("--db"), dir.filePath(QStringLiteral("r.db"))},

@@ -3,6 +3,7 @@
 // differs, a fence it refuses, parameters it does not know. Each trial must stop in the stage
 // that failed, with a message that says what the robot did.
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 #include "parkbot/comms/station/trial_supervisor.hpp"
 #include "parkbot/comms/vehicle/mav_enums.hpp"
@@ -14,7 +15,6 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
-#include <QUdpSocket>
 
 #include <cstring>
 #include <memory>
@@ -25,12 +25,7 @@ using station::TrialSummary;
 
 namespace {
 
-quint16 freePort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress::LocalHost, 0);
-    return s.localPort();
-}
+quint16 freePort() { return link::UdpTransport::freeLoopbackPort(); }
 
 mavlink::msg::Heartbeat roverHeartbeat()
 {

@@ -3,6 +3,7 @@
 // and reads back the corrections the driver writes. The fixes must equal what the offline
 // decoder (checked against gpsd in test_gnss_gpsd) makes of the same log.
 #include "gnss_test_util.hpp"
+#include "pty_pair.hpp"
 #include "test_data.hpp"
 
 #include "parkbot/comms/gnss/gnss_receiver.hpp"
@@ -21,56 +22,7 @@ using namespace parkbot::test;
 
 namespace {
 
-class Pty {
-public:
-    Pty()
-    {
-        char name[256] = {};
-        if (openpty(&master_, &slave_, name, nullptr, nullptr) != 0)
-            return;
-        name_ = QString::fromLocal8Bit(name);
-        fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
-    }
-    ~Pty()
-    {
-        if (master_ >= 0)
-            ::close(master_);
-        if (slave_ >= 0)
-            ::close(slave_);
-    }
-    bool ok() const { return master_ >= 0; }
-    const QString& slaveName() const { return name_; }
-    // Writes everything, waiting (with the event loop running) while the pty buffer is full.
-    bool write(const QByteArray& data)
-    {
-        qsizetype done = 0;
-        QElapsedTimer t;
-        t.start();
-        while (done < data.size() && t.elapsed() < 10000) {
-            const ssize_t n = ::write(master_, data.constData() + done, static_cast<size_t>(data.size() - done));
-            if (n > 0)
-                done += n;
-            else if (n < 0 && errno != EAGAIN)
-                return false;
-            else
-                QTest::qWait(2);
-        }
-        return done == data.size();
-    }
-    QByteArray readAvailable()
-    {
-        QByteArray out;
-        char buf[4096];
-        ssize_t n;
-        while ((n = ::read(master_, buf, sizeof buf)) > 0)
-            out.append(buf, n);
-        return out;
-    }
-
-private:
-    int master_ = -1, slave_ = -1;
-    QString name_;
-};
+using Pty = parkbot::test::PtyPair;
 
 struct FixRecorder : QObject {
     explicit FixRecorder(GnssReceiver* r)

@@ -17,12 +17,7 @@
 namespace parkbot::test {
 
 /// A UDP port free right now on the loopback interface.
-inline quint16 freeUdpPort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress::LocalHost, 0);
-    return s.localPort();
-}
+inline quint16 freeUdpPort() { return comms::link::UdpTransport::freeLoopbackPort(); }
 
 struct LinkPair {
     std::unique_ptr<comms::link::MavlinkLink> station;

@@ -8,6 +8,7 @@
 #include "parkbot/comms/gnss/epoch_assembler.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
+#include "pty_pair.hpp"
 #include "test_data.hpp"
 
 #include <QElapsedTimer>
@@ -69,39 +70,27 @@ bool sameMessage(const br::Message& a, const br::Message& b)
     return br::format(a) == br::format(b); // the wire form holds every field
 }
 
-/// A pty whose master side plays the bridge; the robot side opens slaveName().
+/// A pty whose master side plays the bridge; the robot side opens it by url(). What the robot
+/// writes is decoded as it arrives.
 class Pty {
 public:
     Pty()
     {
-        char name[256] = {};
-        if (openpty(&master_, &slave_, name, nullptr, nullptr) != 0)
+        if (!pty_.ok())
             return;
-        name_ = QString::fromLocal8Bit(name);
-        fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
-        notifier_ = std::make_unique<QSocketNotifier>(master_, QSocketNotifier::Read);
+        notifier_ = std::make_unique<QSocketNotifier>(pty_.fd(), QSocketNotifier::Read);
         QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
-            char buf[4096];
-            ssize_t n;
-            while ((n = ::read(master_, buf, sizeof buf)) > 0)
-                for (const br::Decoded& d : decoder.feed(std::string_view(buf, static_cast<std::size_t>(n))))
-                    if (d.ok())
-                        received.push_back({clock.elapsed(), d.message});
+            const QByteArray bytes = pty_.readAvailable();
+            for (const br::Decoded& d : decoder.feed(std::string_view(bytes.constData(), std::size_t(bytes.size()))))
+                if (d.ok())
+                    received.push_back({clock.elapsed(), d.message});
         });
         clock.start();
     }
-    ~Pty()
-    {
-        notifier_.reset();
-        if (master_ >= 0)
-            ::close(master_);
-        if (slave_ >= 0)
-            ::close(slave_);
-    }
-    bool ok() const { return master_ >= 0; }
-    std::string url() const { return "serial://" + name_.toStdString() + "?baud=115200"; }
+    bool ok() const { return pty_.ok(); }
+    std::string url() const { return pty_.url().toStdString(); }
     void send(const br::Message& m) { write(br::format(m)); }
-    void write(const std::string& bytes) { QVERIFY(::write(master_, bytes.data(), bytes.size()) == ssize_t(bytes.size())); }
+    void write(const std::string& bytes) { QVERIFY(pty_.write(QByteArray::fromStdString(bytes), 0)); }
     template <class T> std::vector<std::pair<qint64, T>> all() const
     {
         std::vector<std::pair<qint64, T>> out;
@@ -116,8 +105,7 @@ public:
     QElapsedTimer clock;
 
 private:
-    int master_ = -1, slave_ = -1;
-    QString name_;
+    test::PtyPair pty_;
     std::unique_ptr<QSocketNotifier> notifier_;
 };
 

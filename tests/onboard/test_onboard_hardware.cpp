@@ -5,6 +5,7 @@
 #include "bridge_protocol.hpp"
 
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 #include "parkbot/comms/gnss/rtcm3.hpp"
@@ -12,6 +13,7 @@
 #include "parkbot/comms/vehicle/vehicle_directory.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
 #include "parkbot/geo/local_frame.hpp"
+#include "pty_pair.hpp"
 #include "test_data.hpp"
 
 #include <QDir>
@@ -23,7 +25,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include <QUdpSocket>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -42,55 +43,14 @@ namespace br = parkbot::onboard::bridge;
 
 namespace {
 
-quint16 freeUdpPort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress::LocalHost, 0);
-    return s.localPort();
-}
+quint16 freeUdpPort() { return comms::link::UdpTransport::freeLoopbackPort(); }
 
-/// A pty: the test holds the master, parkbot-onboard opens the slave.
-class Pty {
-public:
-    Pty()
-    {
-        char name[256] = {};
-        if (openpty(&master_, &slave_, name, nullptr, nullptr) != 0)
-            return;
-        name_ = QString::fromLocal8Bit(name);
-        fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
-        // Raw from the start (as the robot's QSerialPort sets it): no echo of what the device sends.
-        termios t{};
-        tcgetattr(slave_, &t);
-        cfmakeraw(&t);
-        tcsetattr(slave_, TCSANOW, &t);
-    }
-    ~Pty()
-    {
-        if (master_ >= 0)
-            ::close(master_);
-        if (slave_ >= 0)
-            ::close(slave_);
-    }
-    Pty(const Pty&) = delete;
-    Pty& operator=(const Pty&) = delete;
-    bool ok() const { return master_ >= 0; }
-    int fd() const { return master_; }
-    QString url() const { return QStringLiteral("serial://%1?baud=115200").arg(name_); }
-    void write(const std::string& bytes)
-    {
-        std::size_t done = 0;
-        while (done < bytes.size()) {
-            const ssize_t n = ::write(master_, bytes.data() + done, bytes.size() - done);
-            if (n <= 0)
-                return; // the robot is not reading (pty buffer full): like a real port, bytes are lost
-            done += static_cast<std::size_t>(n);
-        }
-    }
-
-private:
-    int master_ = -1, slave_ = -1;
-    QString name_;
+/// A pty: the test holds the master, parkbot-onboard opens the slave (raw from the start, as the
+/// robot's QSerialPort sets it: no echo of what the device sends). A full buffer loses bytes, as a
+/// real port does when the robot is not reading.
+struct Pty : test::PtyPair {
+    Pty() : PtyPair(true) {}
+    void write(const std::string& bytes) { PtyPair::write(QByteArray::fromStdString(bytes), 0); }
 };
 
 /// The actuator bridge as the firmware would be: acknowledges, answers PING, drives a

@@ -4,6 +4,7 @@
 // camera, and reports detections, pickups and the simulation truth.
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 #include "parkbot/comms/gnss/rtcm3.hpp"
@@ -19,7 +20,6 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
-#include <QUdpSocket>
 
 #include <map>
 
@@ -29,12 +29,7 @@ namespace msg = parkbot::comms::mavlink::msg;
 
 namespace {
 
-quint16 freeUdpPort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress::LocalHost, 0);
-    return s.localPort();
-}
+quint16 freeUdpPort() { return comms::link::UdpTransport::freeLoopbackPort(); }
 
 struct Seen {
     int globalPositions = 0, gpsRaw = 0, verdicts = 0, detections = 0, pickups = 0, truths = 0;

@@ -23,6 +23,10 @@ public:
     static constexpr qint64 kPeerTimeout_ms = 30000;
     static constexpr int kMaxPeers = 16;
 
+    /// A UDP port on 127.0.0.1 free at the time of the call (0 when none could be bound): for a
+    /// station that listens where a robot it starts will send.
+    static quint16 freeLoopbackPort();
+
     /// host empty: listen on port; else send to host:port. localPort 0 = ephemeral.
     UdpTransport(QString host, quint16 port, QObject* parent = nullptr);
     ~UdpTransport() override;

@@ -32,8 +32,6 @@ public:
     /// $PARKBOT_ONBOARD if set, else parkbot-onboard beside this program, else on PATH; empty
     /// when none is found.
     static QString findOnboardExecutable();
-    /// A UDP port on 127.0.0.1 free at the time of the call.
-    static quint16 freeLoopbackUdpPort();
 
     /// Starts the robot sending to 127.0.0.1:stationPort. Failures come as exited().
     void start(quint16 stationPort);
