@@ -9,6 +9,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# ccache (installed by scripts/bootstrap) makes rebuilds in fresh build folders cheap: CI and
+# every preset share one cache. Base-dir relative hashing so clones in other folders hit it too.
+find_program(PARKBOT_CCACHE ccache)
+if(PARKBOT_CCACHE)
+  set(PARKBOT_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      ${PARKBOT_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${PARKBOT_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PARKBOT_LAUNCHER})
+endif()
+
 # Executables and shared libraries side by side, so the binaries in build/bin find
 # each other (the CLI starts parkbot-onboard from its own folder).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

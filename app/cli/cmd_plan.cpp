@@ -1,5 +1,6 @@
 // parkbot plan FIELD [--cell M] [--pattern scan|spiral] [--angle DEG|auto] [--clearance M]
-//                    [--start LAT,LON] [--out PLAN.geojson] [--cells] [--png FILE] [--json]
+//                    [--start LAT,LON] [--out PLAN.geojson] [--cells] [--qgc-plan FILE.plan]
+//                    [--png FILE] [--json]
 // Plans the coverage path of one field and reports it (DESIGN.md §8).
 #include "cli_support.hpp"
 #include "command_registry.hpp"
@@ -7,119 +8,23 @@
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
+#include "parkbot/planning/plan_export.hpp"
 #include "parkbot/planning/plan_render.hpp"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QTextStream>
 
 namespace parkbot::cli {
 namespace {
 
-using planning::CellState;
 using planning::CoveragePlan;
 using planning::PlanReport;
 
+// The report through the core's writer (the same keys in --json and in --out's GeoJSON).
 QJsonObject reportJson(const PlanReport& r)
 {
-    auto n = [](std::size_t v) { return static_cast<qint64>(v); };
-    return {{QStringLiteral("free_cells"), n(r.free_cells)},
-            {QStringLiteral("covered_cells"), n(r.covered_cells)},
-            {QStringLiteral("coverage"), r.coverage},
-            {QStringLiteral("area_coverage"), r.area_coverage},
-            {QStringLiteral("length_m"), r.length_m},
-            {QStringLiteral("lower_bound_m"), r.lower_bound_m},
-            {QStringLiteral("turns"), n(r.turns)},
-            {QStringLiteral("invalid_segments"), n(r.invalid_segments)},
-            {QStringLiteral("unreachable_cells"), n(r.unreachable_cells)},
-            {QStringLiteral("waypoints"), n(r.waypoints)},
-            {QStringLiteral("plan_ms"), r.plan_ms},
-            {QStringLiteral("digest"), QString::fromStdString(r.digest)},
-            {QStringLiteral("length_ratio"), r.lower_bound_m > 0 ? r.length_m / r.lower_bound_m : 0.0},
-            {QStringLiteral("guarantee_m"), r.guarantee_m},
-            {QStringLiteral("boundary_cells"), n(r.boundary_cells)},
-            {QStringLiteral("reversals"), n(r.reversals)},
-            {QStringLiteral("reference_turns"), n(r.reference_turns)},
-            {QStringLiteral("boustrophedon_turns"), n(r.boustrophedon_turns)},
-            {QStringLiteral("revisited_cells"), n(r.revisited_cells)},
-            {QStringLiteral("redundant_moves"), n(r.redundant_moves)},
-            {QStringLiteral("redundancy"),
-             r.covered_cells > 0 ? static_cast<double>(r.redundant_moves) / static_cast<double>(r.covered_cells) : 0.0},
-            {QStringLiteral("estimated_time_s"), r.estimated_time_s},
-            {QStringLiteral("angle_deg"), r.angle_deg},
-            {QStringLiteral("offset_m"), QJsonArray{r.offsetU_m, r.offsetV_m}},
-            {QStringLiteral("cell_m"), r.cell_m},
-            {QStringLiteral("clearance_m"), r.clearance_m},
-            {QStringLiteral("blocks"), n(r.blocks)},
-            {QStringLiteral("dominoes"), n(r.dominoes)},
-            {QStringLiteral("singles"), n(r.singles)},
-            {QStringLiteral("excursions"), n(r.excursions)},
-            {QStringLiteral("diagonal_links"), n(r.diagonal_links)},
-            {QStringLiteral("transit_links"), n(r.transit_links)},
-            {QStringLiteral("pattern"), QString::fromLatin1(planning::patternName(r.pattern))}};
-}
-
-QJsonArray lonLat(GeoPoint g) { return {g.lon_deg, g.lat_deg}; }
-
-// Cell squares of one state as a GeoJSON MultiPolygon (WGS84).
-QJsonObject cellsFeature(const Field& field, const CoveragePlan& plan, CellState state, const QString& role)
-{
-    const planning::CoverageGrid& g = plan.grid;
-    const double d = g.spec.cell_m;
-    QJsonArray polys;
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) {
-            if (g.at(i, j) != state)
-                continue;
-            const double u = g.u0_m + i * d, v = g.v0_m + j * d;
-            QJsonArray ring;
-            for (const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}})
-                ring.append(lonLat(field.frame().toGeo2(g.toLocal({u + du * d, v + dv * d}))));
-            polys.append(QJsonArray{ring});
-        }
-    return {{QStringLiteral("type"), QStringLiteral("Feature")},
-            {QStringLiteral("properties"), QJsonObject{{QStringLiteral("role"), role}}},
-            {QStringLiteral("geometry"),
-             QJsonObject{{QStringLiteral("type"), QStringLiteral("MultiPolygon")}, {QStringLiteral("coordinates"), polys}}}};
-}
-
-bool writePlanGeoJson(const QString& path, const Field& field, const CoveragePlan& plan, bool withCells, QString* error)
-{
-    QJsonArray line;
-    for (const GeoPoint& g : plan.waypoints_geo)
-        line.append(lonLat(g));
-    QJsonObject props = reportJson(plan.report);
-    props.insert(QStringLiteral("role"), QStringLiteral("path"));
-    props.insert(QStringLiteral("field"), QString::fromStdString(field.name()));
-    QJsonArray features{QJsonObject{
-        {QStringLiteral("type"), QStringLiteral("Feature")},
-        {QStringLiteral("properties"), props},
-        {QStringLiteral("geometry"),
-         QJsonObject{{QStringLiteral("type"), QStringLiteral("LineString")}, {QStringLiteral("coordinates"), line}}}}};
-    features.append(QJsonObject{
-        {QStringLiteral("type"), QStringLiteral("Feature")},
-        {QStringLiteral("properties"), QJsonObject{{QStringLiteral("role"), QStringLiteral("start")}}},
-        {QStringLiteral("geometry"), QJsonObject{{QStringLiteral("type"), QStringLiteral("Point")},
-                                                 {QStringLiteral("coordinates"), lonLat(field.frame().toGeo2(plan.start))}}}});
-    if (withCells) {
-        features.append(cellsFeature(field, plan, CellState::Covered, QStringLiteral("covered-cells")));
-        features.append(cellsFeature(field, plan, CellState::Free, QStringLiteral("unreachable-cells")));
-    }
-    const QJsonObject doc{{QStringLiteral("type"), QStringLiteral("FeatureCollection")},
-                          {QStringLiteral("features"), features}};
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        *error = path + QStringLiteral(": cannot write (") + file.errorString() + QLatin1Char(')');
-        return false;
-    }
-    file.write(QJsonDocument(doc).toJson(QJsonDocument::Compact));
-    if (!file.commit()) {
-        *error = path + QStringLiteral(": cannot write (") + file.errorString() + QLatin1Char(')');
-        return false;
-    }
-    return true;
+    return QJsonDocument::fromJson(QByteArray::fromStdString(planning::planReportJson(r))).object();
 }
 
 bool parseDouble(const QString& text, double& out)
@@ -156,6 +61,10 @@ int planCommand(const QStringList& args)
                                  QStringLiteral("PLAN.geojson"));
     const QCommandLineOption cells(QStringLiteral("cells"),
                                    QStringLiteral("With --out: also write covered and unreachable cells."));
+    const QCommandLineOption qgcPlan(QStringLiteral("qgc-plan"),
+                                     QStringLiteral("Write the path as a QGroundControl .plan waypoint mission (a "
+                                                    "ground rover; the field as its geofence)."),
+                                     QStringLiteral("FILE.plan"));
     const QCommandLineOption png(QStringLiteral("png"), QStringLiteral("Render field, cells and path to a PNG picture."),
                                  QStringLiteral("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
@@ -170,7 +79,7 @@ int planCommand(const QStringList& args)
     const QCommandLineOption turnTime(QStringLiteral("turn-time"),
                                       QStringLiteral("Seconds per turn for the time estimate (default 3)."),
                                       QStringLiteral("S"), QStringLiteral("3"));
-    parser.addOptions({cell, pattern, angle, clearance, start, out, cells, png, json, origin, index, speed, turnTime});
+    parser.addOptions({cell, pattern, angle, clearance, start, out, cells, qgcPlan, png, json, origin, index, speed, turnTime});
     parser.addPositionalArgument(QStringLiteral("FIELD"), QStringLiteral("Field file (GeoJSON, KML, GML, OpenMower)."));
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
@@ -233,8 +142,13 @@ int planCommand(const QStringList& args)
         if (startGeo)
             params.start = field.frame().toLocal2(*startGeo);
         const CoveragePlan plan = planning::planCoverage(field, params);
-        if (parser.isSet(out) && !writePlanGeoJson(parser.value(out), field, plan, parser.isSet(cells), &error))
-            return fail(command, error);
+        if (parser.isSet(out))
+            planning::writePlanGeoJson(parser.value(out).toStdString(), field, plan, parser.isSet(cells));
+        if (parser.isSet(qgcPlan)) {
+            planning::QgcPlanOptions qgc;
+            qgc.cruiseSpeed_mps = params.speed_mps;
+            planning::writeQgcPlan(parser.value(qgcPlan).toStdString(), field, plan, qgc);
+        }
         if (parser.isSet(png))
             planning::renderPlanPng(field, plan, parser.value(png).toStdString());
         const PlanReport& r = plan.report;

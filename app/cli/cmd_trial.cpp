@@ -1,4 +1,4 @@
-// parkbot trial FIELD [--trash N] [--distractors N] [--seed S] [--speed-up K] [--link URL]
+// parkbot trial FIELD [--trash N] [--distractors N] [--seed S] [--speed-up K] [--link URL] [--signing-key FILE]
 //                     [--db FILE] [--timeout S] [--paper-localizer] [--json]
 // One whole trial (DESIGN.md §4, §8): without --link the simulated robot runs as a child
 // process (parkbot-onboard --sim) on a free loopback UDP port; the station side
@@ -9,13 +9,16 @@
 
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/signing_keys.hpp"
 #include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/station/onboard_process.hpp"
 #include "parkbot/comms/station/trial_supervisor.hpp"
 #include "parkbot/comms/vehicle/mav_enums.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
-#include "parkbot/records/trial_rows.hpp"
+#include "parkbot/records/mavlink/link_recorder.hpp"
+#include "parkbot/records/trial_recorder.hpp"
+#include "parkbot/records/utc_time.hpp"
 
 #include <QDateTime>
 #include <QDir>
@@ -44,8 +47,6 @@ extern "C" void onInterrupt(int signal) { interruptSignal = signal; }
 constexpr int kExitTrialFailed = 3;       ///< the trial ran but did not finish (see the message)
 constexpr double kPaperDuration_s = 1007; ///< the paper's 16 min 47 s
 
-QString nowUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODate); }
-
 QString defaultDatabase()
 {
     return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
@@ -70,6 +71,7 @@ QJsonObject summaryJson(const TrialSummary& s, std::optional<std::int64_t> trial
                   {QStringLiteral("detected"), s.detected},
                   {QStringLiteral("picked_of_detected"), s.pickedOfDetected},
                   {QStringLiteral("picked"), s.picked},
+                  {QStringLiteral("removed_outside_chain"), s.removedOutsideChain()},
                   {QStringLiteral("false_detections"), s.falseDetections},
                   {QStringLiteral("distractors_picked"), s.distractorsPicked},
                   {QStringLiteral("detection_events"), s.detections},
@@ -87,6 +89,36 @@ QJsonObject summaryJson(const TrialSummary& s, std::optional<std::int64_t> trial
     return o;
 }
 
+/// The trial's end for the records: its outcome and the Table IV figures (nested).
+records::TrialEnd trialEnd(const TrialSummary& s, const std::string& summaryJson)
+{
+    records::TrialEnd e;
+    e.endedUtc = records::nowIsoUtc();
+    e.outcome = s.ok ? "completed"
+                : s.error.contains(QLatin1String("e-stopped")) ? "e-stopped"
+                : s.error.contains(QLatin1String("interrupted (SIG")) ? "aborted"
+                                                                       : "failed";
+    e.error = s.error.toStdString();
+    e.summaryJson = summaryJson;
+    if (s.hasTruth) {
+        records::TableIv f;
+        f.items = s.items;
+        f.drivenOver = s.drivenOver;
+        f.detected = s.detected;
+        f.pickedOfDetected = s.pickedOfDetected;
+        f.removedOutsideChain = s.removedOutsideChain();
+        f.falseDetections = s.falseDetections;
+        f.distractorsPicked = s.distractorsPicked;
+        f.navigation = s.navigation();
+        f.detection = s.detection();
+        f.pickup = s.pickup();
+        f.total = s.total();
+        e.figures = f;
+        e.duration_s = s.duration_s;
+    }
+    return e;
+}
+
 void printTable(const TrialSummary& s, std::optional<std::int64_t> trialId, const QString& fieldName)
 {
     QTextStream out(stdout);
@@ -100,7 +132,8 @@ void printTable(const TrialSummary& s, std::optional<std::int64_t> trialId, cons
             << "  navigation " << s.drivenOver << '/' << s.items << " = " << pct(s.navigation()) << "   (paper 100 %)\n"
             << "  detection  " << s.detected << '/' << s.drivenOver << " = " << pct(s.detection()) << "   (paper 90 %)\n"
             << "  pickup     " << s.pickedOfDetected << '/' << s.detected << " = " << pct(s.pickup()) << "   (paper 89 %)\n"
-            << "  total      " << s.picked << '/' << s.items << " = " << pct(s.total()) << "   (paper 80 %)\n"
+            << "  total      " << s.pickedOfDetected << '/' << s.items << " = " << pct(s.total()) << "   (paper 80 %)\n"
+            << "  removed outside the chain (not driven over and detected): " << s.removedOutsideChain() << '\n'
             << "  position RMS " << QString::number(s.positionRms_m, 'f', 3) << " m, cross-track RMS "
             << QString::number(s.crossTrackRms_m, 'f', 3) << " m (max " << QString::number(s.crossTrackMax_m, 'f', 3)
             << " m); false detections " << s.falseDetections << ", distractors picked " << s.distractorsPicked << '\n';
@@ -142,8 +175,16 @@ int trialCommand(const QStringList& args)
                                           QStringLiteral("PCT"));
     const QCommandLineOption paperLocalizer(QStringLiteral("paper-localizer"),
                                             QStringLiteral("Simulated robot: localise with the paper's two-fix method."));
+    const QCommandLineOption signingKey(
+        QStringLiteral("signing-key"),
+        QStringLiteral("MAVLink 2 signing key file (64 hex digits, mode 0600; docs/link.md): sign every frame and refuse "
+                       "unsigned ones; a simulated robot gets the same key."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption signingAllowUnsigned(QStringLiteral("signing-allow-unsigned"),
+                                                  QStringLiteral("With --signing-key: still accept unsigned frames."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
-    parser.addOptions({trash, distractors, seed, speedUp, link, db, timeout, robotWait, batteryDrain, paperLocalizer, json});
+    parser.addOptions({trash, distractors, seed, speedUp, link, db, timeout, robotWait, batteryDrain, paperLocalizer,
+                       signingKey, signingAllowUnsigned, json});
     parser.addPositionalArgument(QStringLiteral("FIELD"), QStringLiteral("Field file (GeoJSON, KML, GML, OpenMower)."));
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
@@ -186,6 +227,20 @@ int trialCommand(const QStringList& args)
     }
     if (parser.isSet(paperLocalizer))
         sim.extraArguments << QStringLiteral("--localizer") << QStringLiteral("paper");
+    if (parser.isSet(signingAllowUnsigned) && !parser.isSet(signingKey))
+        return fail(command, QStringLiteral("--signing-allow-unsigned needs --signing-key FILE"), kExitUsage);
+    comms::link::SigningOptions signing;
+    signing.requireSigned = !parser.isSet(signingAllowUnsigned);
+    if (parser.isSet(signingKey)) {
+        try {
+            signing.key = comms::link::loadSigningKeyFile(parser.value(signingKey));
+        } catch (const Error& e) {
+            return fail(command, QString::fromUtf8(e.what()), kExitUsage);
+        }
+        sim.extraArguments << QStringLiteral("--signing-key") << QFileInfo(parser.value(signingKey)).absoluteFilePath();
+        if (!signing.requireSigned)
+            sim.extraArguments << QStringLiteral("--signing-allow-unsigned");
+    }
 
     try {
         const FieldBuildResult loaded = loadFieldFile(file.toStdString());
@@ -199,7 +254,19 @@ int trialCommand(const QStringList& args)
 
         const QString dbPath = parser.isSet(db) ? parser.value(db) : defaultDatabase();
         QDir().mkpath(QFileInfo(dbPath).absolutePath());
-        records::Database database(dbPath.toStdString());
+        // The trial is recorded through the same TrialRecorder as the station's (docs/records.md).
+        // A database that cannot be opened is refused before anything starts; a failure later
+        // (disk full) is reported and the trial goes on unrecorded.
+        records::TrialRecorder recorder;
+        QString recordingError;
+        QObject::connect(&recorder, &records::TrialRecorder::recordingFailed, [&recordingError](const QString& m) {
+            recordingError = m;
+            progress(QStringLiteral("records: ") + m);
+        });
+        if (!recorder.open(dbPath))
+            return fail(command, recordingError);
+        for (const records::TrialId old : recorder.recoveredTrials())
+            progress(QStringLiteral("records: trial %1 had ended abruptly; it is listed as interrupted").arg(old));
 
         const bool simulated = !parser.isSet(link);
         const quint16 port = simulated ? comms::link::UdpTransport::freeLoopbackPort() : 0;
@@ -207,6 +274,12 @@ int trialCommand(const QStringList& args)
         comms::link::MavlinkLink mavlink(url, comms::vehicle::kStationSysid, comms::vehicle::kStationCompid);
         QObject::connect(&mavlink, &comms::link::MavlinkLink::problem,
                          [](const QString& m) { progress(QStringLiteral("link: ") + m); });
+        comms::link::applySigning(mavlink, signing, comms::link::kStationSigningLinkId);
+
+        // Before the supervisor's vehicle directory: frames are committed before others see them.
+        records::mavlink_rows::LinkRecorder::Options recordOptions;
+        recordOptions.ownImageReceiver = true; // detection thumbnails
+        records::mavlink_rows::LinkRecorder linkRecorder(mavlink, recorder, recordOptions);
 
         comms::station::TrialRequest request{field, autonomy::defaultMissionPlanner()};
         request.maxWall_s = timeout_s;
@@ -215,10 +288,23 @@ int trialCommand(const QStringList& args)
         QObject::connect(&supervisor, &comms::station::TrialSupervisor::progress,
                          [](const QString& line) { progress(line); });
 
-        const std::int64_t trialId = records::beginTrial(
-            database, {nowUtc().toStdString(), field.name(), writeFieldDocument(FieldFormat::GeoJson, {field}),
-                       PARKBOT_VERSION_STRING});
+        records::TrialHeader header;
+        header.startedUtc = records::nowIsoUtc();
+        header.fieldName = field.name();
+        header.fieldGeoJson = writeFieldDocument(FieldFormat::GeoJson, {field});
+        header.softwareVersion = PARKBOT_VERSION_STRING;
+        header.robotName = simulated ? "simulated robot" : "robot on " + url.toStdString();
+        if (recorder.writer())
+            recorder.writer()->withStore([&](records::TrialStore& s) {
+                header.fieldVersionId = s.fieldVersionFor(header.fieldName, header.fieldGeoJson, field.area_m2());
+            });
+        const std::int64_t trialId = recorder.beginTrial(header);
+        if (trialId == 0)
+            return fail(command, recordingError);
         progress(QStringLiteral("trial %1 recorded in %2").arg(trialId).arg(dbPath));
+        QObject::connect(&supervisor, &comms::station::TrialSupervisor::progress, &recorder, [&recorder](const QString& line) {
+            recorder.recordEvent({records::nowUtcMicros(), "stage", 6, line.toStdString()});
+        });
 
         QEventLoop loop;
         std::optional<TrialSummary> summary;
@@ -281,9 +367,14 @@ int trialCommand(const QStringList& args)
             if (robot)
                 robot->stop();
         }
+        if (!summary->ok) {
+            // A link that does not talk because of signing says so, not just "no heartbeat".
+            const QString why = comms::link::describeSigningTrouble(mavlink.statistics(), mavlink.isSigned());
+            if (!why.isEmpty())
+                summary->error += QStringLiteral(" (signing: ") + why + QLatin1Char(')');
+        }
         const QJsonObject result = summaryJson(*summary, trialId);
-        records::endTrial(database, trialId, nowUtc().toStdString(),
-                          QJsonDocument(result).toJson(QJsonDocument::Compact).toStdString());
+        recorder.endTrial(trialEnd(*summary, QJsonDocument(result).toJson(QJsonDocument::Compact).toStdString()));
         if (parser.isSet(json))
             printJson(result);
         else

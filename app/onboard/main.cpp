@@ -6,6 +6,7 @@
 #include "sim_mission_runner.hpp"
 
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/link/signing_keys.hpp"
 #include "parkbot/comms/vehicle/mav_enums.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
@@ -44,6 +45,13 @@ int main(int argc, char* argv[])
         link::MavlinkLink link(options->link, vehicle::kRobotSysid, vehicle::kRobotCompid);
         QObject::connect(&link, &link::MavlinkLink::problem,
                          [&err](const QString& message) { err << "parkbot-onboard: link: " << message << '\n' << Qt::flush; });
+        if (!options->signingKeyFile.isEmpty()) {
+            link::applySigning(link, {link::loadSigningKeyFile(options->signingKeyFile), !options->signingAllowUnsigned},
+                               link::kRobotSigningLinkId);
+            err << "parkbot-onboard: MAVLink signing on (key file " << options->signingKeyFile << ", unsigned frames "
+                << (options->signingAllowUnsigned ? "accepted" : "refused") << ")\n"
+                << Qt::flush;
+        }
         if (!options->sim) {
             parkbot::onboard::HardwareMissionRunner robot(*options, loaded.fields.front(), link);
             link.start();

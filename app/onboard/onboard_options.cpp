@@ -65,8 +65,21 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         QStringLiteral("SOURCE"));
     const QCommandLineOption exitDone(QStringLiteral("exit-when-done"),
                                       QStringLiteral("Quit 3 s after the mission is done and the truth is reported."));
+    const QCommandLineOption truthRate(
+        QStringLiteral("truth-rate"),
+        QStringLiteral("Live PARKBOT_SIM_TRUTH samples per second (with the wheel command; also sent at once when the "
+                       "wheels stop or start or the mission state changes). Default 0: only the end report."),
+        QStringLiteral("HZ"));
+    const QCommandLineOption signingKey(
+        QStringLiteral("signing-key"),
+        QStringLiteral("MAVLink 2 signing key file (64 hex digits, mode 0600; docs/link.md): sign every frame and "
+                       "refuse unsigned or badly signed ones."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption signingAllowUnsigned(
+        QStringLiteral("signing-allow-unsigned"),
+        QStringLiteral("With --signing-key: still accept unsigned frames (a station without the key may command the robot)."));
     parser.addOptions({help, version, sim, field, gnss, camera, actuator, link, trash, distractors, seed, speedUp, localizer,
-                       maxTime, batteryDrain, corrections, exitDone});
+                       maxTime, batteryDrain, corrections, exitDone, truthRate, signingKey, signingAllowUnsigned});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -104,6 +117,7 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     o.maxSimTime_s = number(maxTime, 1, 1e7, 7200, &ok);
     o.batteryDrain_percentPerHour = number(batteryDrain, 0, 1000, 20, &ok);
     o.exitWhenDone = parser.isSet(exitDone);
+    o.truthRate_Hz = number(truthRate, 0, 50, 0, &ok);
     if (parser.isSet(localizer)) {
         const QString name = parser.value(localizer);
         if (name != QStringLiteral("ekf") && name != QStringLiteral("paper")) {
@@ -120,6 +134,12 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         }
         o.correctionsFromLink = source == QStringLiteral("link");
     }
+    o.signingKeyFile = parser.value(signingKey);
+    o.signingAllowUnsigned = parser.isSet(signingAllowUnsigned);
+    if (o.signingAllowUnsigned && o.signingKeyFile.isEmpty()) {
+        *error = QStringLiteral("--signing-allow-unsigned needs --signing-key FILE");
+        ok = false;
+    }
     if (!ok)
         return std::nullopt;
     if (o.sim) {
@@ -134,7 +154,7 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         }
         return o;
     }
-    for (const QCommandLineOption* simOnly : {&trash, &distractors, &seed, &speedUp, &maxTime, &batteryDrain, &corrections, &exitDone})
+    for (const QCommandLineOption* simOnly : {&trash, &distractors, &seed, &speedUp, &maxTime, &batteryDrain, &corrections, &exitDone, &truthRate})
         if (parser.isSet(*simOnly)) {
             *error = QStringLiteral("--%1 only applies with --sim").arg(simOnly->names().first());
             return std::nullopt;

@@ -24,6 +24,11 @@ struct OnboardOptions {
     /// Where the simulated receiver's corrections come from: the simulator's own base station, or
     /// RTCM the station relays over the link (GPS_RTCM_DATA), as on the real robot.
     bool correctionsFromLink = false;
+    double truthRate_Hz = 0.0;  ///< live PARKBOT_SIM_TRUTH samples per wall second (0: only the end report)
+    /// MAVLink 2 signing (docs/link.md "Signing"): the key file (64 hex digits, mode 0600); with
+    /// a key the robot signs what it sends and refuses unsigned frames unless signingAllowUnsigned.
+    QString signingKeyFile;
+    bool signingAllowUnsigned = false;
 
     // Without --sim: the real drivers (docs/hardware.md).
     QString gnss;     ///< the GNSS receiver: serial:///dev/ttyACM0?baud=115200 or tcp://HOST:PORT

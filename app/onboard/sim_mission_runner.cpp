@@ -5,6 +5,7 @@
 #include "parkbot/comms/gnss/rtcm3.hpp"
 #include "parkbot/perception/colour_classifier.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 
@@ -16,6 +17,10 @@ namespace {
 
 constexpr int kTickInterval_ms = 10;
 constexpr int kMaxStepsPerTick = 500; ///< at most 10 simulated seconds per tick (keeps the link served)
+constexpr int kMaxTickWall_ms = 20;   ///< and at most this much wall time per tick
+constexpr int kTransitionCopies = 5;  ///< live truth at a wheel stop/start: 0.3^5 = 0.2 % all lost at 30 % loss
+constexpr double kManualSpeed_mps = 0.3;      ///< full stick forward in manual drive
+constexpr double kManualYawRate_radps = 0.8;  ///< full stick sideways in manual drive
 
 /// What a receiver accepts as a correction: a whole RTCM3 frame with a good CRC-24Q.
 bool isRtcm3Frame(const QByteArray& m)
@@ -67,6 +72,7 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     , planning_(endpoint_, field)
     , telemetry_(endpoint_, link, field_)
     , rtcm_(link)
+    , manual_(link, comms::vehicle::kRobotSysid)
 {
     placeRobotAtPlanStart();
     buildAutonomy();
@@ -149,7 +155,9 @@ void SimMissionRunner::tick()
     const double dWall_s = wall_s - lastTickWall_s_;
     lastTickWall_s_ = wall_s;
     const auto before = autonomy_->mission().state();
-    const bool waiting = before == mission::MissionState::Idle || before == mission::MissionState::Armed;
+    // A manually driven robot lives in real time too (the operator's keys are in wall time).
+    const bool waiting = before == mission::MissionState::Idle || before == mission::MissionState::Armed ||
+                         manual_.axes().moving();
     if (!waiting && missionStart_s_ < 0)
         missionStart_s_ = rig_->now_s();
     // A robot waiting for the operator lives in real time; a running mission at the speed-up
@@ -161,13 +169,19 @@ void SimMissionRunner::tick()
     const double k = waiting || linkHold ? 1.0 : options_.speedUp;
     simBudget_s_ = k > 0 ? std::min(simBudget_s_ + dWall_s * k, 10.0) : 1e300;
     const double step_s = sim::RigParameters{}.step_s;
-    for (int i = 0; i < kMaxStepsPerTick && simBudget_s_ >= step_s; ++i) {
+    // At most kMaxTickWall_ms of stepping per tick: the link (commands, the e-stop) is served
+    // at least that often however far the simulation lags its speed-up.
+    QElapsedTimer busy;
+    busy.start();
+    for (int i = 0; i < kMaxStepsPerTick && simBudget_s_ >= step_s && busy.elapsed() < kMaxTickWall_ms; ++i) {
         if (!stepOnce())
             break;
         simBudget_s_ -= step_s;
     }
     if (k <= 0)
         simBudget_s_ = 0;
+    if (options_.truthRate_Hz > 0 && wall_s - lastLiveTruthWall_s_ >= 1.0 / options_.truthRate_Hz)
+        reportTruth(true);
     if (wall_s - lastPlanReport_s_ >= 2.0) {
         if (debug_) // a status line every 2 s on stderr
             qWarning("t %.1f state %s failsafes %s station %d", rig_->now_s(),
@@ -212,6 +226,12 @@ bool SimMissionRunner::stepOnce()
         autonomy_->addFrame(t, rig_->renderFrame());
     autonomy_->batteryLevel(t, s.battery_percent);
     command_ = autonomy_->step(t);
+    applyManualDrive();
+    if (options_.truthRate_Hz > 0) { // the wheels' stop and start go out at once (e-stop latency)
+        const bool moving = command_.speed_mps != 0.0 || command_.yawRate_radps != 0.0;
+        if (moving != liveMoving_ || static_cast<int>(autonomy_->mission().state()) != liveState_)
+            reportTruth(true, kTransitionCopies);
+    }
     const auto events = autonomy_->takeEvents();
     for (const auto& e : events)
         if (std::holds_alternative<autonomy::Detection>(e))
@@ -235,7 +255,19 @@ bool SimMissionRunner::stepOnce()
     return true;
 }
 
-void SimMissionRunner::reportTruth()
+void SimMissionRunner::applyManualDrive()
+{
+    const auto state = autonomy_->mission().state();
+    if (state != mission::MissionState::Armed && state != mission::MissionState::Paused)
+        return;
+    const auto axes = manual_.axes();
+    if (!axes.moving())
+        return;
+    command_.speed_mps = axes.forward * kManualSpeed_mps;
+    command_.yawRate_radps = -axes.turnRight * kManualYawRate_radps; // right = clockwise = negative ENU yaw rate
+}
+
+void SimMissionRunner::reportTruth(bool live, int copies)
 {
     const sim::RobotTruth& truth = rig_->truth();
     const sim::TrialScore score = rig_->score();
@@ -260,7 +292,22 @@ void SimMissionRunner::reportTruth()
     m.crosstrack_rms_m = static_cast<float>(metrics_.crossTrackRms_m());
     m.crosstrack_max_m = static_cast<float>(metrics_.crossTrackMax_m());
     m.mission_done = autonomy_->mission().state() == mission::MissionState::Done ? 1 : 0;
-    endpoint_.send(m);
+    m.cmd_speed_mps = static_cast<float>(command_.speed_mps);
+    m.cmd_yaw_rate_radps = static_cast<float>(command_.yawRate_radps);
+    // CLOCK_MONOTONIC (libstdc++'s steady_clock): one clock for every process on this machine,
+    // so a station on the same computer compares it with its own without any mapping.
+    m.monotonic_usec = static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+    m.live = live ? 1 : 0;
+    m.mission_state = static_cast<std::uint8_t>(autonomy_->mission().state());
+    for (int i = 0; i < copies; ++i)
+        endpoint_.send(m);
+    if (live) {
+        lastLiveTruthWall_s_ = static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
+        liveMoving_ = command_.speed_mps != 0.0 || command_.yawRate_radps != 0.0;
+        liveState_ = m.mission_state;
+        return;
+    }
     endpoint_.statusText(6, QStringLiteral("truth: %1/%2 picked, %3 seen, %4 detected")
                                 .arg(score.picked)
                                 .arg(score.trash)

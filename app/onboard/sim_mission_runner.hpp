@@ -16,6 +16,7 @@
 #include "telemetry_publisher.hpp"
 
 #include "parkbot/autonomy/autonomy.hpp"
+#include "parkbot/comms/vehicle/manual_control.hpp"
 #include "parkbot/comms/vehicle/robot_endpoint.hpp"
 #include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
@@ -45,7 +46,11 @@ signals:
 private:
     void tick();
     bool stepOnce();
-    void reportTruth();
+    /// live: a sample during the run (--truth-rate), else the end-of-trial report.
+    /// copies: the same sample sent that many times (a transition must survive a lossy link).
+    void reportTruth(bool live = false, int copies = 1);
+    /// Manual drive (MANUAL_CONTROL) replaces the autonomy's command while armed or paused.
+    void applyManualDrive();
     void placeRobotAtPlanStart();
     void buildAutonomy();
     void adoptPlan();
@@ -64,6 +69,7 @@ private:
     TelemetryPublisher telemetry_;
     sim::TrialMetrics metrics_;
     comms::vehicle::RtcmReceiver rtcm_;
+    comms::vehicle::ManualControlReceiver manual_;
     QTimer timer_;
     QElapsedTimer wall_;
     autonomy::DriveCommand command_;
@@ -73,6 +79,9 @@ private:
     double missionStart_s_ = -1.0; ///< simulated time the mission started (left armed)
     double doneAt_s_ = -1.0;       ///< wall time the trial ended
     int truthReports_ = 0;
+    double lastLiveTruthWall_s_ = -1e9; ///< wall time of the last live truth sample
+    bool liveMoving_ = false;           ///< the wheel command in the last live sample was non-zero
+    int liveState_ = -1;                ///< the mission state in the last live sample
     /// PARKBOT_ONBOARD_DEBUG: status lines on stderr (read once: stepOnce runs thousands of times a second).
     const bool debug_ = qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG");
     std::uint32_t debugFailsafes_ = 0; ///< the failsafes last printed

@@ -38,6 +38,12 @@ Database::Database(const std::string& path)
         throw Error("records database " + path + ": cannot open: " + msg);
     }
     sqlite3_busy_timeout(db_, 5000);
+    if (sqlite3_db_readonly(db_, "main") == 1) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw Error("records database " + path + ": the file is read-only (permissions or a read-only disk); "
+                    "nothing can be recorded into it");
+    }
     try {
         // Reading the version first also rejects a file that is not a database.
         const int version = userVersion();
@@ -49,6 +55,30 @@ Database::Database(const std::string& path)
         exec("PRAGMA synchronous=NORMAL");
         exec("PRAGMA foreign_keys=ON");
         migrate(*this, version);
+    } catch (...) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw;
+    }
+}
+
+Database::Database(const std::string& path, ReadOnly)
+    : path_(path)
+    , readOnly_(true)
+{
+    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
+        const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw Error("records database " + path + ": cannot open for reading: " + msg);
+    }
+    sqlite3_busy_timeout(db_, 5000);
+    try {
+        const int version = userVersion();
+        if (version != schemaVersion())
+            throw Error("records database " + path + ": schema version " + std::to_string(version) + ", this Parkbot reads "
+                        + std::to_string(schemaVersion()) + (version < schemaVersion() ? "; open it read-write once to migrate it"
+                                                                                      : "; open it with a newer Parkbot"));
     } catch (...) {
         sqlite3_close(db_);
         db_ = nullptr;

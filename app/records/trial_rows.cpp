@@ -6,6 +6,8 @@
 
 #include <memory>
 
+#include <unistd.h>
+
 namespace parkbot::records {
 
 namespace {
@@ -36,19 +38,33 @@ void run(Database& db, sqlite3_stmt* s, const char* what)
 
 std::int64_t beginTrial(Database& db, const TrialStart& start)
 {
-    Statement s = prepare(db, "INSERT INTO trials(started_utc, field_name, field_geojson, software_version) "
-                              "VALUES (?1, ?2, ?3, ?4)");
+    // Schema v3: the recording process is noted, so a trial it is still running is not taken
+    // for an interrupted one (SqliteTrialStore::recoverInterrupted).
+    Statement s = prepare(db, "INSERT INTO trials(started_utc, field_name, field_geojson, software_version, recorder_host, "
+                              "recorder_pid) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
     bind(db, s.get(), 1, start.startedUtc);
     bind(db, s.get(), 2, start.fieldName);
     bind(db, s.get(), 3, start.fieldGeoJson);
     bind(db, s.get(), 4, start.softwareVersion);
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    bind(db, s.get(), 5, host);
+    sqlite3_bind_int64(s.get(), 6, static_cast<sqlite3_int64>(getpid()));
     run(db, s.get(), "cannot record the trial");
     return sqlite3_last_insert_rowid(db.handle());
 }
 
 void endTrial(Database& db, std::int64_t id, const std::string& endedUtc, const std::string& notes)
 {
-    Statement s = prepare(db, "UPDATE trials SET ended_utc = ?1, notes = ?2 WHERE id = ?3");
+    // A JSON summary goes to summary_json (v3), its "outcome" (or completed) to outcome.
+    Statement s = prepare(db, "UPDATE trials SET ended_utc = ?1, recorder_pid = NULL, "
+                              "summary_json = CASE WHEN json_valid(?2) THEN ?2 ELSE summary_json END, "
+                              "notes = CASE WHEN json_valid(?2) THEN notes ELSE ?2 END, "
+                              "outcome = CASE WHEN json_valid(?2) THEN COALESCE(json_extract(?2, '$.outcome'), "
+                              "CASE WHEN json_extract(?2, '$.ok') = 0 THEN 'failed' ELSE 'completed' END) "
+                              "ELSE 'completed' END, "
+                              "error = CASE WHEN json_valid(?2) THEN COALESCE(json_extract(?2, '$.error'), '') ELSE '' END "
+                              "WHERE id = ?3");
     bind(db, s.get(), 1, endedUtc);
     bind(db, s.get(), 2, notes);
     sqlite3_bind_int64(s.get(), 3, id);

@@ -1,13 +1,21 @@
+# parkbot_station: the station's wiring (station.cpp), shared by the executable and its
+# integration tests; parkbot-station: the command line around it.
+add_library(parkbot_station STATIC
+  station.cpp
+  station.hpp
+  station_live.cpp
+  station_live.hpp
+)
+target_compile_definitions(parkbot_station PRIVATE PARKBOT_VERSION_STRING="${PROJECT_VERSION}")
+target_include_directories(parkbot_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parkbot_station PUBLIC parkbot_ui parkbot_comms parkbot_records parkbot_records_mavlink Qt6::Widgets)
+set_target_properties(parkbot_station PROPERTIES AUTOMOC ON)
+parkbot_set_warnings(parkbot_station)
+
 qt_add_executable(parkbot-station main.cpp)
 target_compile_definitions(parkbot-station PRIVATE PARKBOT_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(parkbot-station PRIVATE parkbot_ui parkbot_comms parkbot_records Qt6::Widgets)
+target_link_libraries(parkbot-station PRIVATE parkbot_station)
 parkbot_set_warnings(parkbot-station)
-qt_add_translations(parkbot-station
-  TS_FILES
-    ${CMAKE_SOURCE_DIR}/translations/parkbot_de.ts
-    ${CMAKE_SOURCE_DIR}/translations/parkbot_es.ts
-  SOURCES ${CMAKE_SOURCE_DIR}/ui/main_window.cpp ${CMAKE_SOURCE_DIR}/ui/about_dialog.cpp
-  RESOURCE_PREFIX /i18n)
 qt_add_resources(parkbot-station "station_resources"
   PREFIX "/"
   BASE ${CMAKE_SOURCE_DIR}/resources

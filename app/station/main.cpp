@@ -1,12 +1,13 @@
-// parkbot-station: wiring only. Builds the main window; the map, links and records
-// are connected here as they arrive.
-#include "parkbot/ui/main_window.hpp"
+// parkbot-station: the ground station GUI. Parses the command line (DESIGN.md §8) and runs a
+// Station (station.hpp), which wires the windows, the records and the links together.
+#include "station.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QTextStream>
 #include <QTranslator>
 
 int main(int argc, char* argv[])
@@ -17,17 +18,68 @@ int main(int argc, char* argv[])
     QApplication::setApplicationVersion(QStringLiteral(PARKBOT_VERSION_STRING));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/parkbot.svg")));
 
-    QTranslator translator;
-    if (translator.load(QLocale(), QStringLiteral("parkbot"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&translator);
-
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Parkbot ground station"));
+    parser.setApplicationDescription(QStringLiteral(
+        "Parkbot ground station: draw, check and plan fields on a map, supervise the robot over MAVLink,\n"
+        "relay RTK corrections and record every trial.\n"
+        "  parkbot-station [FIELD] [--db FILE] [--link URL] [--background MBTILES|IMAGE|URL-TEMPLATE]\n"
+        "  parkbot-station --demo [--field FIELD] [--speed-up K] [--db FILE]"));
     parser.addHelpOption();
     parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("FIELD"), QStringLiteral("A field file to open and plan (GeoJSON, KML, GML, OpenMower map.json)."), QStringLiteral("[FIELD]"));
+    const QCommandLineOption db(QStringLiteral("db"), QStringLiteral("The records database (default: %1).").arg(parkbot::station::defaultDatabasePath()), QStringLiteral("FILE"));
+    const QCommandLineOption link(QStringLiteral("link"), QStringLiteral("Connect to a robot at start: udp://:14550 (listen), udp://HOST:PORT (send), tcp://HOST:PORT, serial:///dev/ttyUSB0?baud=57600 (docs/link.md)."), QStringLiteral("URL"));
+    const QCommandLineOption background(QStringLiteral("background"), QStringLiteral("The map background: an MBTiles file, a georeferenced image with its world file beside it, or an XYZ URL template such as https://tile.example.org/{z}/{x}/{y}.png (remembered)."), QStringLiteral("SPEC"));
+    const QCommandLineOption signingKey(QStringLiteral("signing-key"), QStringLiteral("Sign the link with this 32-byte MAVLink 2 key file and require signed frames."), QStringLiteral("FILE"));
+    const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Start the simulated robot (parkbot-onboard --sim) on loopback UDP, plan, upload and run the field by itself, record the trial, then leave the operator in control."));
+    const QCommandLineOption demoField(QStringLiteral("field"), QStringLiteral("The demo's field (default: the paper's trial field)."), QStringLiteral("FIELD"));
+    const QCommandLineOption speedUp(QStringLiteral("speed-up"), QStringLiteral("The demo robot's clock against real time (default: the paper field in about two minutes)."), QStringLiteral("K"));
+    const QCommandLineOption language(QStringLiteral("language"), QStringLiteral("The interface language: en, de or es (default: the system's)."), QStringLiteral("LANG"));
+    for (const auto& o : {db, link, background, signingKey, demo, demoField, speedUp, language})
+        parser.addOption(o);
     parser.process(app);
 
-    parkbot::ui::MainWindow window;
-    window.show();
+    QTextStream err(stderr);
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1) {
+        err << "parkbot-station: one FIELD at most, got " << positional.size() << ": " << positional.join(QLatin1Char(' ')) << '\n';
+        return 2;
+    }
+    if (!parser.isSet(demo) && (parser.isSet(demoField) || parser.isSet(speedUp))) {
+        err << "parkbot-station: --field and --speed-up belong to --demo\n";
+        return 2;
+    }
+    parkbot::station::StationOptions options;
+    options.fieldPath = parser.isSet(demoField) ? parser.value(demoField) : positional.value(0);
+    options.databasePath = parser.value(db);
+    options.linkUrl = parser.value(link);
+    options.background = parser.value(background);
+    options.signingKeyPath = parser.value(signingKey);
+    options.demo = parser.isSet(demo);
+    if (parser.isSet(speedUp)) {
+        bool ok = false;
+        options.demoSpeedUp = parser.value(speedUp).toDouble(&ok);
+        if (!ok || options.demoSpeedUp <= 0 || options.demoSpeedUp > 1000) {
+            err << "parkbot-station: --speed-up: '" << parser.value(speedUp) << "' is not a number in (0, 1000]\n";
+            return 2;
+        }
+    }
+
+    QTranslator translator;
+    const QLocale locale = parser.isSet(language) ? QLocale(parser.value(language)) : QLocale();
+    if (translator.load(locale, QStringLiteral("parkbot"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(&translator);
+    QTranslator qtTranslator;
+    if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QApplication::installTranslator(&qtTranslator);
+
+    parkbot::station::Station station(options);
+    QString error;
+    if (!station.start(&error) && !error.isEmpty()) {
+        err << "parkbot-station: " << error << '\n';
+        return 1;
+    }
+    if (!error.isEmpty())
+        err << "parkbot-station: " << error << '\n';
     return QApplication::exec();
 }

@@ -21,4 +21,7 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ntrip_client.cpp
   ${_pb_gnss_inc}/base_station_source.hpp
   ${CMAKE_CURRENT_LIST_DIR}/base_station_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/corrections_alarm.cpp
+  ${_pb_gnss_inc}/rtk_corrections_session.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/rtk_corrections_session.cpp
 )

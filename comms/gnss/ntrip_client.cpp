@@ -102,8 +102,14 @@ void NtripClient::stop()
 
 void NtripClient::setRoverPosition(double lat_deg, double lon_deg, double height_m)
 {
+    const bool first = !cfg_.rover;
     cfg_.rover = Geodetic{lat_deg, lon_deg, height_m};
     diag_.setRobotPosition(lat_deg, lon_deg, height_m);
+    // A stream that started before the rover's first fix gets its GGA from now on.
+    if (first && state_ == State::Streaming && ggaTimer_ && !ggaTimer_->isActive()) {
+        sendGga();
+        ggaTimer_->start(cfg_.gga_interval_ms);
+    }
 }
 
 void NtripClient::setState(State s, const QString& message)

@@ -8,9 +8,11 @@ target_sources(parkbot_comms PRIVATE
   ${_pb_link_inc}/serial_transport.hpp
   ${_pb_link_inc}/link_statistics.hpp
   ${_pb_link_inc}/mavlink_link.hpp
+  ${_pb_link_inc}/signing_keys.hpp
   ${CMAKE_CURRENT_LIST_DIR}/udp_transport.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tcp_transport.cpp
   ${CMAKE_CURRENT_LIST_DIR}/serial_transport.cpp
   ${CMAKE_CURRENT_LIST_DIR}/link_statistics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mavlink_link.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/signing_keys.cpp
 )

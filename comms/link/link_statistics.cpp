@@ -84,6 +84,10 @@ LinkStats LinkStatistics::snapshot(double now_s)
     s.crcErrors = crcErrors_;
     s.bytesDropped = dropped_;
     s.rejectedSignatures = rejected_;
+    s.rejectedUnsigned = rejectedUnsigned_;
+    s.rejectedBadSignature = rejectedBad_;
+    s.rejectedReplayed = rejectedReplayed_;
+    s.signedFramesIn = signedIn_;
     s.radio = radio_;
     return s;
 }

@@ -95,12 +95,21 @@ void MavlinkLink::setSigning(const mavlink::SigningKey& key, std::uint8_t linkId
     signer_.emplace(key, linkId);
     verifier_.emplace(key);
     verifier_->setAcceptUnsigned(!requireSigned);
+    requireSigned_ = requireSigned;
+}
+
+void MavlinkLink::clearSigning()
+{
+    signer_.reset();
+    verifier_.reset();
+    requireSigned_ = false;
 }
 
 void MavlinkLink::sendFrame(mavlink::Frame frame, std::uint8_t crcExtra)
 {
     if (signer_)
         signer_->sign(frame, crcExtra);
+    emit frameSent(frame);
     const std::vector<std::uint8_t> bytes = mavlink::serialize(frame);
     QByteArray data(reinterpret_cast<const char*>(bytes.data()), static_cast<qsizetype>(bytes.size()));
     stats_.onBytesOut(bytes.size(), now_s());
@@ -123,9 +132,17 @@ void MavlinkLink::onBytes(const QByteArray& bytes)
 
 void MavlinkLink::onFrame(mavlink::Frame&& frame)
 {
-    if (verifier_ && !verifier_->accepts(frame)) {
-        stats_.onRejectedSignature();
-        return;
+    if (frame.isSigned())
+        stats_.onSignedFrameIn();
+    if (verifier_) {
+        const mavlink::SignatureCheck check = verifier_->check(frame);
+        const bool accepted = check == mavlink::SignatureCheck::Accepted
+                           || (check == mavlink::SignatureCheck::Unsigned
+                               && (!requireSigned_ || verifier_->unsignedAllowed().count(frame.msgid) > 0));
+        if (!accepted) {
+            onRejected(check, frame);
+            return;
+        }
     }
     stats_.onFrame(frame.sysid, frame.compid, frame.seq);
     if (const auto radio = mavlink::decode<mavlink::msg::RadioStatus>(frame)) {
@@ -140,6 +157,32 @@ void MavlinkLink::onFrame(mavlink::Frame&& frame)
         stats_.onRadioStatus(r);
     }
     emit frameReceived(frame);
+}
+
+void MavlinkLink::onRejected(mavlink::SignatureCheck check, const mavlink::Frame& frame)
+{
+    switch (check) {
+    case mavlink::SignatureCheck::Unsigned: stats_.onRejectedUnsigned(); break;
+    case mavlink::SignatureCheck::BadSignature: stats_.onRejectedBadSignature(); break;
+    default: stats_.onRejectedReplayed(); break;
+    }
+    const QString reason = QString::fromLatin1(mavlink::signatureCheckName(check));
+    emit frameRejected(reason, frame.sysid, frame.compid);
+    const double t = now_s();
+    if (t - lastRejectionReport_s_ < kRejectionReport_s)
+        return;
+    lastRejectionReport_s_ = t;
+    const LinkStats s = stats_.snapshot(t);
+    emit problem(QStringLiteral("signing: rejected a %1 frame (id %2) from %3/%4; %5 rejected so far (%6 unsigned, "
+                                "%7 bad signature, %8 replayed or too old)")
+                     .arg(reason)
+                     .arg(frame.msgid)
+                     .arg(frame.sysid)
+                     .arg(frame.compid)
+                     .arg(s.rejectedSignatures)
+                     .arg(s.rejectedUnsigned)
+                     .arg(s.rejectedBadSignature)
+                     .arg(s.rejectedReplayed));
 }
 
 LinkStats MavlinkLink::statistics()

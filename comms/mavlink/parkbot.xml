@@ -62,6 +62,11 @@
       <field type="float" name="crosstrack_rms_m" units="m">RMS distance of the true robot from the path leg it follows, during the mission.</field>
       <field type="float" name="crosstrack_max_m" units="m">Largest such distance.</field>
       <field type="uint8_t" name="mission_done">1 when the mission reached done, 0 when the simulation ended first.</field>
+      <field type="float" name="cmd_speed_mps" units="m/s">The drive's commanded forward speed when sampled.</field>
+      <field type="float" name="cmd_yaw_rate_radps" units="rad/s">The drive's commanded yaw rate, counter-clockwise.</field>
+      <field type="uint64_t" name="monotonic_usec" units="us">The robot computer's CLOCK_MONOTONIC when sampled.</field>
+      <field type="uint8_t" name="live">1 a live sample during the run (--truth-rate), 0 the end-of-trial report.</field>
+      <field type="uint8_t" name="mission_state">The mission state, as HEARTBEAT custom_mode.</field>
     </message>
     <message id="52004" name="PARKBOT_PLAN_DIGEST">
       <description>The robot's coverage plan digest; the station refuses to start when it differs from its own.</description>

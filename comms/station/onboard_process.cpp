@@ -64,8 +64,9 @@ void OnboardProcess::start(quint16 stationPort)
                         QStringLiteral("--distractors"), QString::number(options_.distractors),
                         QStringLiteral("--seed"), QString::number(options_.seed),
                         QStringLiteral("--speed-up"), QString::number(options_.speedUp),
-                        QStringLiteral("--link"), QStringLiteral("udp://127.0.0.1:%1").arg(stationPort),
-                        QStringLiteral("--exit-when-done")};
+                        QStringLiteral("--link"), QStringLiteral("udp://127.0.0.1:%1").arg(stationPort)};
+    if (options_.exitWhenDone)
+        args << QStringLiteral("--exit-when-done");
     args += options_.extraArguments;
     commandLine_ = (program.isEmpty() ? QStringLiteral("parkbot-onboard") : program) + QLatin1Char(' ') + args.join(QLatin1Char(' '));
     if (program.isEmpty()) {

@@ -1,5 +1,7 @@
 #include "parkbot/comms/station/trial_supervisor.hpp"
 
+#include "parkbot/comms/station/robot_preparation.hpp"
+
 #include "parkbot/comms/link/mavlink_link.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 #include "parkbot/comms/vehicle/field_fence.hpp"
@@ -24,23 +26,6 @@ QString modeName(std::uint32_t mode)
     if (mode <= static_cast<std::uint32_t>(MissionState::EStopped))
         return QString::fromStdString(mission::missionStateName(static_cast<MissionState>(mode)));
     return QStringLiteral("mode %1").arg(mode);
-}
-
-std::string digestText(const msg::ParkbotPlanDigest& d)
-{
-    std::string s;
-    for (std::uint8_t c : d.digest)
-        if (c != 0)
-            s.push_back(static_cast<char>(c));
-    return s;
-}
-
-std::uint8_t parameterType(const std::string& name)
-{
-    for (const auto& p : vehicle::plannerParameterTable())
-        if (p.name == name)
-            return p.type;
-    return vehicle::kParamReal32;
 }
 
 } // namespace
@@ -115,80 +100,49 @@ void TrialSupervisor::onVehicle(vehicle::VehicleSession* v)
     connect(v, &vehicle::VehicleSession::linkLost, this,
             [this] { emit progress(QStringLiteral("robot lost (no heartbeat)")); });
     connect(v, &vehicle::VehicleSession::linkRegained, this, [this] { emit progress(QStringLiteral("robot back")); });
-    params_ = new vehicle::ParamClient(link_, v->sysid(), v->compid(), this);
     lastMode_ = v->state().customMode;
-    enter(Stage::SettingParameters);
-    setNextParameter();
+    preparation_ = new RobotPreparation(link_, *v, request_.field, request_.params, plan_.report.digest,
+                                        plan_.waypoints_local.size(), request_.digestWait_s, this);
+    connect(preparation_, &RobotPreparation::stepEntered, this, [this](int step, const QString&) {
+        switch (static_cast<RobotPreparation::Step>(step)) {
+        case RobotPreparation::Step::SettingParameters: return enter(Stage::SettingParameters);
+        case RobotPreparation::Step::UploadingFence: return enter(Stage::UploadingFence);
+        case RobotPreparation::Step::CheckingDigest: return enter(Stage::CheckingDigest);
+        default: return;
+        }
+    });
+    connect(preparation_, &RobotPreparation::progress, this, &TrialSupervisor::progress);
+    connect(preparation_, &RobotPreparation::finished, this, &TrialSupervisor::onPrepared);
+    preparation_->start();
 }
 
-void TrialSupervisor::setNextParameter()
+void TrialSupervisor::onPrepared(bool ok, const QString& error)
 {
-    const auto values = vehicle::plannerParameterValues(request_.params);
-    if (nextParameter_ >= values.size()) {
-        enter(Stage::UploadingFence);
-        auto items = vehicle::fenceToItems(vehicle::fieldToFence(request_.field));
-        const std::size_t n = items.size();
-        vehicle_->missions().upload(vehicle::MissionType::Fence, std::move(items),
-                                    [this, n](const vehicle::MissionTransferResult& r) {
-                                        if (stage_ != Stage::UploadingFence)
-                                            return;
-                                        if (!r.ok)
-                                            return fail(QStringLiteral("fence upload (%1 items): %2").arg(n).arg(r.error));
-                                        emit progress(QStringLiteral("fence accepted: %1 items in %2 s")
-                                                          .arg(n)
-                                                          .arg(r.elapsed_s, 0, 'f', 2));
-                                        enter(Stage::CheckingDigest);
-                                    });
+    if (stage_ == Stage::Finished)
         return;
-    }
-    const auto& [name, value] = values[nextParameter_];
-    params_->set(name, value, parameterType(name), [this, name = name, value = value](const vehicle::ParamResult& r) {
-        if (stage_ != Stage::SettingParameters)
+    if (!ok)
+        return fail(error);
+    enter(Stage::Arming);
+    vehicle_->arm(true, [this](const vehicle::CommandOutcome& o) {
+        if (stage_ != Stage::Arming)
             return;
-        if (!r.ok)
-            return fail(QStringLiteral("parameter %1: %2").arg(QString::fromStdString(name), r.error));
-        if (r.values.empty() || r.values.front().value != value)
-            return fail(QStringLiteral("parameter %1: the robot kept %2 instead of %3")
-                            .arg(QString::fromStdString(name))
-                            .arg(r.values.empty() ? std::nanf("") : r.values.front().value)
-                            .arg(value));
-        ++nextParameter_;
-        setNextParameter();
+        if (!o.success())
+            return fail(QStringLiteral("arm: ") + o.describe());
+        enter(Stage::Starting);
+        vehicle_->startMission([this](const vehicle::CommandOutcome& s) {
+            if (stage_ != Stage::Starting)
+                return;
+            if (!s.success())
+                return fail(QStringLiteral("start: ") + s.describe());
+            enter(Stage::Running);
+        });
     });
 }
 
 void TrialSupervisor::onFrame(const mavlink::Frame& f)
 {
     sinceRobot_.start();
-    if (auto d = mavlink::decode<msg::ParkbotPlanDigest>(f)) {
-        if (stage_ != Stage::CheckingDigest)
-            return;
-        const std::string robot = digestText(*d);
-        if (robot == plan_.report.digest && d->waypoint_count == plan_.waypoints_local.size()) {
-            emit progress(QStringLiteral("plan digests agree: %1").arg(QString::fromStdString(robot)));
-            enter(Stage::Arming);
-            vehicle_->arm(true, [this](const vehicle::CommandOutcome& o) {
-                if (stage_ != Stage::Arming)
-                    return;
-                if (!o.success())
-                    return fail(QStringLiteral("arm: ") + o.describe());
-                enter(Stage::Starting);
-                vehicle_->startMission([this](const vehicle::CommandOutcome& s) {
-                    if (stage_ != Stage::Starting)
-                        return;
-                    if (!s.success())
-                        return fail(QStringLiteral("start: ") + s.describe());
-                    enter(Stage::Running);
-                });
-            });
-        } else {
-            summary_.error = QStringLiteral("the robot's plan digest %1 (%2 waypoints) differs from the station's %3 (%4 waypoints)")
-                                 .arg(QString::fromStdString(robot))
-                                 .arg(d->waypoint_count)
-                                 .arg(QString::fromStdString(plan_.report.digest))
-                                 .arg(plan_.waypoints_local.size());
-        }
-    } else if (mavlink::decode<msg::ParkbotFrameClassification>(f)) {
+    if (mavlink::decode<msg::ParkbotFrameClassification>(f)) {
         ++summary_.frameVerdicts;
     } else if (mavlink::decode<msg::ParkbotDetection>(f)) {
         ++summary_.detections;
@@ -202,6 +156,8 @@ void TrialSupervisor::onFrame(const mavlink::Frame& f)
             ++xtSamples_;
         }
     } else if (auto t = mavlink::decode<msg::ParkbotSimTruth>(f)) {
+        if (t->live != 0) // a live sample (--truth-rate), not the end-of-trial report
+            return;
         if (stage_ != Stage::Running && stage_ != Stage::WaitingForTruth)
             return;
         summary_.hasTruth = true;
@@ -251,10 +207,6 @@ void TrialSupervisor::tick()
     }
     if (vehicle_ && double(sinceRobot_.elapsed()) / 1000.0 > request_.robotLostLimit_s)
         return fail(QStringLiteral("the robot has been silent for %1 s").arg(request_.robotLostLimit_s));
-    if (stage_ == Stage::CheckingDigest && inStage_s > request_.digestWait_s)
-        return fail(summary_.error.isEmpty()
-                        ? QStringLiteral("no plan digest from the robot within %1 s").arg(request_.digestWait_s)
-                        : summary_.error);
     if (stage_ == Stage::WaitingForTruth && inStage_s > request_.truthWait_s)
         succeed(); // a real robot: done, without a simulation truth
 }

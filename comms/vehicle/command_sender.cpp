@@ -69,6 +69,8 @@ void CommandSender::transmit(Pending& p)
     ++p.attempts;
     p.lastSent.start();
     link_.send(p.cmd);
+    const auto id = inFlight_.find(p.cmd.command); // set before every transmission
+    emit transmitted(id == inFlight_.end() ? 0 : id->second, p.cmd.command, p.attempts);
 }
 
 void CommandSender::onFrame(const mavlink::Frame& frame)

@@ -35,4 +35,6 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/field_fence.cpp
   ${_pb_vehicle_inc}/planner_parameters.hpp
   ${CMAKE_CURRENT_LIST_DIR}/planner_parameters.cpp
+  ${_pb_vehicle_inc}/manual_control.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/manual_control.cpp
 )

@@ -27,6 +27,17 @@ std::string fmt(double v, int decimals)
 
 std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
+// A location at the centre of a ring's bounding box (local metres), for problems about a
+// whole ring or an area, so an editor can show the spot.
+ProblemLocation atCentreOf(const Ring& ring)
+{
+    const Box2 box = boundingBox(ring);
+    ProblemLocation l;
+    if (!box.empty())
+        l.at_m = Point2{0.5 * (box.min.x + box.max.x), 0.5 * (box.min.y + box.max.y)};
+    return l;
+}
+
 // Area tolerance for comparing a ring with its snapped (0.1 mm grid) boolean results.
 double snapTolerance_m2(const Ring& ring) { return std::max(1e-4, perimeter_m(ring) * kPolygonOpsResolution_m); }
 
@@ -71,12 +82,14 @@ bool resolveObstacles(const std::string& fieldWhere, Ring& boundary, std::vector
         if (shared <= tol) {
             problems.push_back({Severity::Warning, "obstacle-outside", o.where,
                                 "obstacle " + quoted(o.name) + " lies wholly outside the boundary of " + fieldWhere
-                                    + ": dropped"});
+                                    + ": dropped",
+                                atCentreOf(o.ring)});
         } else if (shared < own - tol) {
             problems.push_back({Severity::Warning, "obstacle-crosses-boundary", o.where,
                                 "obstacle " + quoted(o.name) + " crosses the boundary of " + fieldWhere
                                     + ": its part inside (" + fmt(shared, 2) + " of " + fmt(own, 2)
-                                    + " m^2) is cut out of the boundary"});
+                                    + " m^2) is cut out of the boundary",
+                                atCentreOf(o.ring)});
             crossing.push_back(std::move(o));
         } else {
             inside.push_back(std::move(o));
@@ -127,11 +140,13 @@ bool resolveObstacles(const std::string& fieldWhere, Ring& boundary, std::vector
         if (members.size() > 1)
             problems.push_back({Severity::Warning, "obstacles-merged", fieldWhere,
                                 "overlapping obstacles " + name + " merged into one obstacle of "
-                                    + fmt(std::abs(signedArea_m2(m.outer)), 2) + " m^2"});
+                                    + fmt(std::abs(signedArea_m2(m.outer)), 2) + " m^2",
+                                atCentreOf(m.outer)});
         if (!m.holes.empty())
             problems.push_back({Severity::Warning, "enclosed-area", fieldWhere,
                                 "obstacles " + name + " enclose " + std::to_string(m.holes.size())
-                                    + " area(s) the robot cannot reach: treated as obstacle"});
+                                    + " area(s) the robot cannot reach: treated as obstacle",
+                                atCentreOf(m.holes.front())});
         Ring r = m.outer;
         orient(r, false);
         out.push_back({name, std::move(r)});
@@ -235,7 +250,8 @@ FieldBuildResult buildFields(const RawFieldDocument& doc, const FieldBuildOption
     for (std::size_t i = 0; i < standalone.size(); ++i)
         if (!standaloneUsed[i])
             problems.push_back({Severity::Warning, "obstacle-outside", standalone[i].where,
-                                "obstacle " + quoted(standalone[i].name) + " lies outside every boundary: dropped"});
+                                "obstacle " + quoted(standalone[i].name) + " lies outside every boundary: dropped",
+                                atCentreOf(standalone[i].ring)});
     return result;
 }
 

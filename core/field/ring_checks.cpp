@@ -20,9 +20,17 @@ std::string formatPair(double a, double b, int decimals)
 namespace {
 
 void add(std::vector<Problem>& problems, Severity severity, const char* code, const std::string& where,
-         const std::string& message)
+         const std::string& message, ProblemLocation location = {})
 {
-    problems.push_back(Problem{severity, code, where, message});
+    problems.push_back(Problem{severity, code, where, message, location});
+}
+
+ProblemLocation atVertex(std::size_t vertex, std::optional<Point2> at_m = std::nullopt)
+{
+    ProblemLocation l;
+    l.vertex = vertex;
+    l.at_m = at_m;
+    return l;
 }
 
 } // namespace
@@ -37,13 +45,14 @@ std::optional<Ring> checkRing(const RawRing& raw, CoordinateKind kind, const ToL
         const double y = c[i][1];
         if (!std::isfinite(x) || !std::isfinite(y)) {
             add(problems, Severity::Error, "bad-coordinate", raw.where,
-                "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+                "vertex " + std::to_string(i) + " has a coordinate that is not a finite number", atVertex(i));
             return std::nullopt;
         }
         if (kind == CoordinateKind::LonLat && !isValidLatLon(y, x)) {
             add(problems, Severity::Error, "not-lon-lat", raw.where,
                 "vertex " + std::to_string(i) + " " + formatPair(x, y, 6)
-                    + " is not a valid longitude/latitude; if the file is in local metres, pass --local-origin LAT,LON");
+                    + " is not a valid longitude/latitude; if the file is in local metres, pass --local-origin LAT,LON",
+                atVertex(i));
             return std::nullopt;
         }
     }
@@ -57,30 +66,42 @@ std::optional<Ring> checkRing(const RawRing& raw, CoordinateKind kind, const ToL
         add(problems, Severity::Error, "ring-not-closed", raw.where,
             "ring is not closed: its last vertex " + formatPair(pts.back()[0], pts.back()[1], decimals)
                 + " differs from its first " + formatPair(pts.front()[0], pts.front()[1], decimals)
-                + " (the format requires the first vertex to be repeated at the end)");
+                + " (the format requires the first vertex to be repeated at the end)",
+            atVertex(pts.size() - 1, toLocal(pts.back())));
         return std::nullopt;
     }
     if (closed)
         pts.pop_back();
 
     // Consecutive duplicates (including last == first after unclosing) are dropped.
+    // rawIndex keeps each kept vertex's index in the ring as given, for locations.
     std::vector<std::array<double, 2>> unique;
+    std::vector<std::size_t> rawIndex;
     unique.reserve(pts.size());
+    rawIndex.reserve(pts.size());
     std::size_t dropped = 0;
-    for (const auto& p : pts) {
-        if (!unique.empty() && unique.back() == p) {
+    std::optional<std::size_t> firstDropped;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (!unique.empty() && unique.back() == pts[i]) {
             ++dropped;
+            if (!firstDropped)
+                firstDropped = i;
             continue;
         }
-        unique.push_back(p);
+        unique.push_back(pts[i]);
+        rawIndex.push_back(i);
     }
     while (unique.size() > 1 && unique.front() == unique.back()) {
+        if (!firstDropped)
+            firstDropped = rawIndex.back();
         unique.pop_back();
+        rawIndex.pop_back();
         ++dropped;
     }
     if (dropped > 0)
         add(problems, Severity::Info, "duplicate-vertices", raw.where,
-            std::to_string(dropped) + " repeated consecutive vertices dropped");
+            std::to_string(dropped) + " repeated consecutive vertices dropped",
+            atVertex(*firstDropped, toLocal(pts[*firstDropped])));
     if (unique.size() < 3) {
         add(problems, Severity::Error, "too-few-vertices", raw.where,
             "ring has " + std::to_string(unique.size()) + " distinct vertices; a polygon needs at least 3");
@@ -100,7 +121,15 @@ std::optional<Ring> checkRing(const RawRing& raw, CoordinateKind kind, const ToL
             "ring intersects itself: edge " + std::to_string(hit->edgeA) + "-" + std::to_string((hit->edgeA + 1) % n)
                 + " from " + formatPair(a[0], a[1], decimals) + " crosses edge " + std::to_string(hit->edgeB) + "-"
                 + std::to_string((hit->edgeB + 1) % n) + " from " + formatPair(b[0], b[1], decimals)
-                + " near local " + formatPair(hit->where.x, hit->where.y, 3) + " m");
+                + " near local " + formatPair(hit->where.x, hit->where.y, 3) + " m",
+            [&] {
+                ProblemLocation l;
+                l.edge = rawIndex[hit->edgeA];
+                l.vertex = rawIndex[hit->edgeA];
+                l.otherEdge = rawIndex[hit->edgeB];
+                l.at_m = hit->where;
+                return l;
+            }());
         return std::nullopt;
     }
     const double area = signedArea_m2(ring);

@@ -19,7 +19,7 @@ constexpr std::uint16_t kMaxTurns = 0x0fff; // per search; 4 bits above hold the
 
 } // namespace
 
-std::size_t boustrophedonTurns(const CoverageGrid& g)
+std::size_t boustrophedonTurns(const CoverageGrid& g, const std::function<void()>& poll)
 {
     const int nx = g.nx, ny = g.ny;
     auto covered = [&](int i, int j) { return g.inside(i, j) && g.at(i, j) == CellState::Covered; };
@@ -74,7 +74,9 @@ std::size_t boustrophedonTurns(const CoverageGrid& g)
         headings = 1U << dir;
     };
     drive(0, ci, headings);
-    for (;;) {
+    for (std::uint32_t searches = 1;; ++searches) {
+        if (poll && (searches & 0xf) == 0)
+            poll();
         // Layered search from (ci, cj) to the nearest end of a run not driven yet.
         queue.clear();
         const std::uint32_t base = ++layer;

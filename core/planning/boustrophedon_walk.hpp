@@ -5,6 +5,8 @@
 
 #include "parkbot/planning/coverage_grid.hpp"
 
+#include <functional>
+
 #include <cstddef>
 
 namespace parkbot::planning::detail {
@@ -18,6 +20,7 @@ namespace parkbot::planning::detail {
 /// (no way back to the start, which favours it against the closed tour); a part that no
 /// 4-connected path reaches (joined by a diagonal or transit move) is started afresh from
 /// its first run without counting the move there.
-std::size_t boustrophedonTurns(const CoverageGrid& grid);
+/// poll (optional) is called now and then and may throw to abandon the walk (cancel).
+std::size_t boustrophedonTurns(const CoverageGrid& grid, const std::function<void()>& poll = {});
 
 } // namespace parkbot::planning::detail

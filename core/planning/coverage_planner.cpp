@@ -100,7 +100,7 @@ CoverageGrid makeGrid(const PolygonSet& region, const GridSpec& spec, double max
 }
 
 // Mask of the largest 4-connected part of the free cells (ties: the first in row order).
-std::vector<std::uint8_t> largestPart(const CoverageGrid& g)
+std::vector<std::uint8_t> largestPart(const CoverageGrid& g, const std::function<void()>& poll)
 {
     std::vector<std::uint8_t> seen(g.cells.size(), 0);
     std::vector<std::int32_t> queue;
@@ -111,6 +111,8 @@ std::vector<std::uint8_t> largestPart(const CoverageGrid& g)
         queue.push_back(seed);
         seen[static_cast<std::size_t>(seed)] = mark;
         for (std::size_t q = 0; q < queue.size(); ++q) {
+            if ((q & 0xfffff) == 0xfffff)
+                poll();
             const int i = queue[q] % g.nx, j = queue[q] / g.nx;
             const int ni[4] = {i + 1, i - 1, i, i}, nj[4] = {j, j, j + 1, j - 1};
             for (int o = 0; o < 4; ++o) {
@@ -139,6 +141,47 @@ std::vector<std::uint8_t> largestPart(const CoverageGrid& g)
     return seen;
 }
 
+// Progress and cancel (PlannerParams::progress): the stages' shares of the work, measured
+// on the 50 ha lawn. Calls are throttled (a step of 0.5 % or 20 ms since the last call), as
+// the callback may post to a GUI thread and some stages report from tight loops.
+class Progress {
+public:
+    explicit Progress(const std::function<bool(double)>& callback)
+        : callback_(callback)
+    {
+    }
+    /// Fraction done; throws PlanCancelled when the callback says stop.
+    void at(double fraction)
+    {
+        if (!callback_)
+            return;
+        fraction = std::clamp(fraction, last_, 1.0);
+        last_ = fraction;
+        const auto now = std::chrono::steady_clock::now();
+        if (called_ && fraction < 1.0 && fraction < lastCalled_ + 0.005 && now - lastCall_ < std::chrono::milliseconds(20))
+            return;
+        called_ = true;
+        lastCalled_ = fraction;
+        lastCall_ = now;
+        if (!callback_(fraction))
+            throw PlanCancelled();
+    }
+    /// A stage [from, to): maps the stage's own 0..1 into it.
+    std::function<void(double)> stage(double from, double to)
+    {
+        if (!callback_)
+            return {};
+        return [this, from, to](double f) { at(from + (to - from) * f); };
+    }
+
+private:
+    const std::function<bool(double)>& callback_;
+    double last_ = 0.0;
+    double lastCalled_ = 0.0;
+    bool called_ = false;
+    std::chrono::steady_clock::time_point lastCall_{};
+};
+
 struct Candidate {
     GridSpec spec;
     std::size_t free = 0;
@@ -147,7 +190,8 @@ struct Candidate {
 
 // --angle auto: the boundary's longest edge directions and a 15 degree sweep, each with
 // four offsets; keeps the grid with most free cells (within 0.2 %), then fewest row runs.
-GridSpec chooseGrid(const Field& field, const PolygonSet& region, const PlannerParams& p)
+GridSpec chooseGrid(const Field& field, const PolygonSet& region, const PlannerParams& p, Progress& progress,
+                    double from, double to)
 {
     std::vector<double> angles;
     for (int a = 0; a < 90; a += 15)
@@ -171,8 +215,10 @@ GridSpec chooseGrid(const Field& field, const PolygonSet& region, const PlannerP
             angles.push_back(a);
     }
     std::vector<Candidate> cands;
+    const double total = static_cast<double>(angles.size() * 4);
     for (double a : angles)
         for (int o = 0; o < 4; ++o) {
+            progress.at(from + (to - from) * static_cast<double>(cands.size()) / total);
             Candidate c;
             c.spec = {p.cell_m, a, (o & 1) * p.cell_m / 2.0, (o >> 1) * p.cell_m / 2.0};
             const CoverageGrid g = makeGrid(region, c.spec, p.maxCells);
@@ -191,6 +237,11 @@ GridSpec chooseGrid(const Field& field, const PolygonSet& region, const PlannerP
 }
 
 } // namespace
+
+PlanCancelled::PlanCancelled()
+    : Error("plan: cancelled")
+{
+}
 
 const char* patternName(Pattern p) { return p == Pattern::Scan ? "scan" : "spiral"; }
 
@@ -227,6 +278,8 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
 {
     checkParams(params);
     const auto t0 = std::chrono::steady_clock::now();
+    Progress progress(params.progress);
+    progress.at(0.0);
     CoveragePlan plan;
     const Point2 startPoint = params.start.value_or(field.boundary().front());
     if (params.start && !insideField(field, *params.start))
@@ -241,10 +294,14 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
                     fmt(params.clearance_m, 2) + " m clearance) is smaller than one 2x2 block of " +
                     fmt(block_m2, 2) + " m^2");
 
+    progress.at(0.01);
     GridSpec spec{params.cell_m, params.angle_deg * kDegToRad, params.offsetU_m, params.offsetV_m};
+    // Shares of the work (fractions of the whole) with --angle auto: the candidate grids.
+    const double gridEnd = params.autoAngle ? 0.5 : 0.02;
     if (params.autoAngle)
-        spec = chooseGrid(field, plan.freeRegion, params);
+        spec = chooseGrid(field, plan.freeRegion, params, progress, 0.01, gridEnd - 0.04);
     plan.grid = makeGrid(plan.freeRegion, spec, params.maxCells);
+    progress.at(gridEnd);
     CoverageGrid& g = plan.grid;
     const std::size_t freeCells = g.freeCount();
     if (freeCells == 0)
@@ -254,7 +311,10 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     // The start: the free cell nearest the robot; without a robot position, the one
     // nearest the first boundary vertex in the largest 4-connected part of free space
     // (a pocket by the first vertex must not make the rest look unreachable).
-    const std::vector<std::uint8_t> mainPart = params.start ? std::vector<std::uint8_t>{} : largestPart(g);
+    const std::vector<std::uint8_t> mainPart = params.start ? std::vector<std::uint8_t>{} : largestPart(g, [&] { progress.at(gridEnd); });
+    const double tourStart = gridEnd + (1.0 - gridEnd) * 0.11;
+    const double tourEnd = gridEnd + (1.0 - gridEnd) * 0.69;
+    progress.at(tourStart);
     const Point2 su = g.toGridFrame(startPoint);
     std::int32_t startCell = -1;
     double bestD2 = 1e300;
@@ -280,7 +340,8 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     };
     detail::Tour tour =
         detail::buildTour(g, params.pattern == Pattern::Scan ? detail::TreePattern::Scan : detail::TreePattern::Spiral,
-                          startCell, diagonalOk, transit, stats);
+                          startCell, diagonalOk, transit, stats, progress.stage(tourStart, tourEnd));
+    progress.at(tourEnd);
     const std::vector<std::int32_t>& steps = tour.steps;
 
     // Waypoints: the tour's positions where the heading changes (collinear runs merged),
@@ -324,6 +385,7 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     if (steps.size() > 1)
         plan.waypoints_local.push_back(g.toLocal(uvOf(steps.back())));
     const auto t1 = std::chrono::steady_clock::now();
+    progress.at(gridEnd + (1.0 - gridEnd) * 0.72);
 
     plan.start = g.toLocal(uvOf(startCell));
     // The waypoints hold the tour now; its steps (4 bytes a cell) go before the reference
@@ -344,8 +406,11 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     r.redundant_moves = moves > r.covered_cells ? moves - r.covered_cells : 0;
     std::size_t runs = 0;
     referenceCounts(g, runs, r.boundary_cells);
+    progress.at(gridEnd + (1.0 - gridEnd) * 0.765);
     r.reference_turns = runs > 0 ? 2 * (runs - 1) : 0;
-    r.boustrophedon_turns = detail::boustrophedonTurns(g);
+    const double walkAt = gridEnd + (1.0 - gridEnd) * 0.765;
+    r.boustrophedon_turns = detail::boustrophedonTurns(g, [&] { progress.at(walkAt); });
+    progress.at(gridEnd + (1.0 - gridEnd) * 0.98);
     r.guarantee_m = static_cast<double>(freeCells + r.boundary_cells) * d;
     r.waypoints = plan.waypoints_local.size();
     r.estimated_time_s = r.length_m / params.speed_mps + static_cast<double>(r.turns) * params.turnTime_s;
@@ -365,6 +430,7 @@ CoveragePlan planCoverage(const Field& field, const PlannerParams& params)
     r.digest = planDigest(plan.waypoints_local);
     r.invalid_segments =
         checkPath(field, params.clearance_m, d, g.spec.angle_rad, plan.waypoints_local).invalid_segments;
+    progress.at(1.0);
     return plan;
 }
 

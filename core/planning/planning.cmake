@@ -10,6 +10,8 @@ target_sources(parkbot_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/coverage_planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_checker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plan_render.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plan_export.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/qgc_plan.cpp
 )
 # Plan pictures (plan_render.cpp): OpenCV without any GUI module.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

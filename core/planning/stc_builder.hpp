@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace parkbot::planning::detail {
@@ -32,6 +33,9 @@ public:
     }
 
     Tour run(std::int32_t startCell, TourStats& stats);
+    /// Optional: called between the stages of run() and inside its long loops with the
+    /// fraction of the tour done (0..1); it may throw to abandon the tour (cancel).
+    std::function<void(double)> checkpoint;
 
 private:
     std::int32_t dense(int i, int j) const

@@ -57,9 +57,12 @@ void TourBuilder::chooseParityAndBuildUnits(TourStats& stats)
     for (int pj = 0; pj < 2; ++pj)
         for (int pi = 0; pi < 2; ++pi) {
             std::size_t count = 0;
-            for (int j = pj; j + 1 < g_.ny; j += 2)
+            for (int j = pj; j + 1 < g_.ny; j += 2) {
+                if (checkpoint && (j & 0x1fe) == 0) // a cancel point every 256 rows
+                    checkpoint(0.13 + 0.1 * (pj * 2 + pi) / 4.0);
                 for (int i = pi; i + 1 < g_.nx; i += 2)
                     count += g_.isFree(i, j) && g_.isFree(i + 1, j) && g_.isFree(i, j + 1) && g_.isFree(i + 1, j + 1);
+            }
             if (count > best) {
                 best = count;
                 bi_ = pi;
@@ -255,6 +258,8 @@ void TourBuilder::buildScanForest()
     // joins below run diagonally along a slanted boundary (measured on the demo park:
     // 897 -> 773 turns).
     spliceSingles();
+    if (checkpoint)
+        checkpoint(0.43);
     mergeCyclesByTurns(alone);
 }
 

@@ -109,11 +109,21 @@ void TourBuilder::mergeCyclesByTurns(const std::vector<std::uint8_t>& alone)
         cur = std::min(cur, k);
     };
     const auto n = static_cast<std::int32_t>(gridOf_.size());
+    // Cancel points (checkpoint may throw) every 2^18 cells or queue entries; the tour's
+    // fraction done (stc_tour.cpp) runs from 0.43 to 0.83 over the sweeps.
+    std::uint32_t polls = 0;
+    auto poll = [&] {
+        if (checkpoint && (++polls & 0x3ffff) == 0)
+            checkpoint(0.43 + 0.4 * static_cast<double>(maxK) / kBuckets);
+    };
     for (; maxK < kBuckets; ++maxK) {
-        for (std::int32_t a = 0; a < n; ++a)
+        for (std::int32_t a = 0; a < n; ++a) {
+            poll();
             for (int v = 0; v < 6; v += maxK < 8 ? 1 : 3)
                 push(a, v);
+        }
         while (cur < kBuckets) {
+            poll();
             auto& q = bucket[static_cast<std::size_t>(cur)];
             auto& at = pos[static_cast<std::size_t>(cur)];
             if (at == q.size()) {

@@ -13,8 +13,14 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
     if (startCell < 0 || static_cast<std::size_t>(startCell) >= g_.cells.size() ||
         g_.cells[static_cast<std::size_t>(startCell)] == CellState::Blocked)
         throw Error("coverage planner: internal error, start cell is not free");
+    auto at = [&](double fraction) {
+        if (checkpoint)
+            checkpoint(fraction);
+    };
     indexCells();
+    at(0.13);
     chooseParityAndBuildUnits(stats);
+    at(0.36);
     uf_.resize(units_.size());
     for (std::size_t u = 0; u < uf_.size(); ++u)
         uf_[u] = static_cast<std::int32_t>(u);
@@ -23,7 +29,9 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
         buildScanForest();
     else
         buildSpiralForest(unitOf_[static_cast<std::size_t>(s)]);
+    at(0.83);
     spliceSingles();
+    at(0.86);
     // The cycles now hold the forest; units, union-find and unit labels are done with.
     for (auto* v : {&unitOf_, &uf_}) {
         v->clear();
@@ -84,6 +92,7 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
     std::vector<std::uint32_t> triedTransit(static_cast<std::size_t>(labels), 0);
     std::size_t k = 0;
     for (;;) {
+        at(0.86 + 0.09 * static_cast<double>(k) / static_cast<double>(std::max<std::int32_t>(1, labels)));
         for (; k < entries.size(); ++k)
             forEachOnCycle(entries[k], [&](std::int32_t x) {
                 const std::int32_t gx = gridOf_[static_cast<std::size_t>(x)];
@@ -150,6 +159,7 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
     }
     rootOf.clear();
     rootOf.shrink_to_fit();
+    at(0.95);
     // Excursions grouped by the cell they leave from, in the order they were made there.
     std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.first < b.first; });
     auto firstLink = [&](std::int32_t x) -> std::int32_t {
@@ -189,7 +199,9 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
     };
     emit(s);
     stack.push_back({s, s, -1, firstLink(s), -1});
-    while (!stack.empty()) {
+    for (std::size_t iteration = 1; !stack.empty(); ++iteration) {
+        if ((iteration & 0xfffff) == 0)
+            at(0.95 + 0.05 * std::min(1.0, static_cast<double>(tour.steps.size()) / static_cast<double>(n)));
         Frame& f = stack.back();
         if (f.link >= 0) {
             const Link l = links[static_cast<std::size_t>(f.link)];
@@ -227,10 +239,11 @@ Tour TourBuilder::run(std::int32_t startCell, TourStats& stats)
 }
 
 Tour buildTour(CoverageGrid& grid, TreePattern pattern, std::int32_t startCell, const DiagonalTest& diagonalOk,
-               const TransitSearch& transit, TourStats& stats)
+               const TransitSearch& transit, TourStats& stats, const std::function<void(double)>& checkpoint)
 {
     stats = {};
     TourBuilder b(grid, pattern, diagonalOk, transit);
+    b.checkpoint = checkpoint;
     return b.run(startCell, stats);
 }
 

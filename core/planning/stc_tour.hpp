@@ -56,7 +56,9 @@ struct Tour {
 /// 4-connected to it, or joined by a diagonal move diagonalOk allows or a transit path;
 /// consecutive grid entries are 8-neighbours and the last equals the first. Cells it
 /// visits are marked Covered in grid.
+/// checkpoint (optional) is called between stages with the fraction done (0..1) and may
+/// throw to abandon the tour.
 Tour buildTour(CoverageGrid& grid, TreePattern pattern, std::int32_t startCell, const DiagonalTest& diagonalOk,
-               const TransitSearch& transit, TourStats& stats);
+               const TransitSearch& transit, TourStats& stats, const std::function<void(double)>& checkpoint = {});
 
 } // namespace parkbot::planning::detail

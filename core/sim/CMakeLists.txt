@@ -10,7 +10,8 @@ add_library(parkbot_sim STATIC
   rake_model.cpp
   sim_rig.cpp
   trial_metrics.cpp
+  world_image.cpp
 )
 target_include_directories(parkbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(parkbot_sim PUBLIC parkbot_core PRIVATE opencv_imgproc)
+target_link_libraries(parkbot_sim PUBLIC parkbot_core PRIVATE opencv_imgproc opencv_imgcodecs)
 parkbot_set_warnings(parkbot_sim)

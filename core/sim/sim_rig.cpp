@@ -17,6 +17,8 @@ SimRig::SimRig(const SimWorld& world, const RigParameters& parameters, Point2 st
 {
 }
 
+double SimRig::itemReach_m(const WorldItem& item) { return 0.5 * std::max(item.length_m, item.width_m); }
+
 bool SimRig::patchCovers(const RobotTruth& pose, Point2 p, double margin_m) const
 {
     const Point2 d = p - camera_.patchCentre_m(pose);
@@ -43,7 +45,9 @@ RigSamples SimRig::step(double speed_mps, double yawRate_radps)
         nextFrame_s_ += 1.0 / p_.cameraRate_hz;
         out.frameDue = true;
         for (const WorldItem& item : world_.items())
-            if (isTrash(item.kind) && !item.pickedUp && patchCovers(t, item.position_m))
+            // One criterion for every stage (Table IV nests): any part of the item under the
+            // patch, as for a detection below; the centre alone missed items seen at an edge.
+            if (isTrash(item.kind) && !item.pickedUp && patchCovers(t, item.position_m, itemReach_m(item)))
                 drivenOver_.insert(item.id);
     }
     out.battery_percent = std::max(0.0, 100.0 - p_.batteryDrain_percentPerHour * t.t_s / 3600.0);
@@ -58,8 +62,9 @@ void SimRig::noteDetection(double)
     for (const WorldItem& item : world_.items())
         // Any part of the item in view counts: the camera saw it, even if its centre had left.
         if (isTrash(item.kind) && !item.pickedUp &&
-            patchCovers(robot_.truth(), item.position_m, 0.5 * std::max(item.length_m, item.width_m))) {
+            patchCovers(robot_.truth(), item.position_m, itemReach_m(item))) {
             detected_.insert(item.id);
+            drivenOver_.insert(item.id); // in view now, so the patch is over it (between frames too)
             any = true;
         }
     falseDetections_ += any ? 0 : 1;

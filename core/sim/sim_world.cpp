@@ -3,6 +3,7 @@
 #include "parkbot/core/error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace parkbot::sim {
@@ -68,6 +69,23 @@ std::string itemKindName(ItemKind kind)
     return "unknown";
 }
 
+/// True when one of the name's words (split at anything but a letter) is a tree word.
+static bool isTreeName(const std::string& name, const std::vector<std::string>& words)
+{
+    std::string word;
+    const auto matches = [&] { return !word.empty() && std::find(words.begin(), words.end(), word) != words.end(); };
+    for (char c : name) {
+        if (std::isalpha(static_cast<unsigned char>(c))) {
+            word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            continue;
+        }
+        if (matches())
+            return true;
+        word.clear();
+    }
+    return matches();
+}
+
 bool isTrash(ItemKind kind) { return kind != ItemKind::Leaf && kind != ItemKind::Twig && kind != ItemKind::Flower; }
 
 SimWorld::SimWorld(const Field& field, const WorldParameters& parameters)
@@ -77,7 +95,7 @@ SimWorld::SimWorld(const Field& field, const WorldParameters& parameters)
     if (p_.trashCount < 0 || p_.distractorCount < 0 || p_.trashCount + p_.distractorCount > 100000)
         throw Error("world: item counts must be 0..100000 in all");
     for (const Obstacle& o : field_.obstacles()) {
-        if (o.name.find(p_.treeNameContains) == std::string::npos)
+        if (!isTreeName(o.name, p_.treeWords))
             continue;
         const Box2 box = boundingBox(o.ring);
         // The trunk is the obstacle; the canopy reaches beyond it.

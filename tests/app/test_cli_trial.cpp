@@ -47,7 +47,7 @@ TrialRow readTrialRow(const QString& dbPath, qint64 id)
         return row;
     }
     sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "SELECT ended_utc, notes, field_name FROM trials WHERE id = ?1", -1, &s, nullptr);
+    sqlite3_prepare_v2(db, "SELECT ended_utc, summary_json, field_name FROM trials WHERE id = ?1", -1, &s, nullptr);
     sqlite3_bind_int64(s, 1, id);
     if (sqlite3_step(s) == SQLITE_ROW) {
         row.found = true;

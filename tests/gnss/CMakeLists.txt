@@ -21,3 +21,6 @@ parkbot_add_qt_test(NAME test_gnss_ntrip SOURCES test_gnss_ntrip.cpp
 # The receiver driver on a pseudo-terminal (a real serial device for QSerialPort).
 parkbot_add_qt_test(NAME test_gnss_receiver SOURCES test_gnss_receiver.cpp
                     LIBS parkbot_comms parkbot_testsupport gnss_test_util Qt6::SerialPort util LABEL integration TIMEOUT 60)
+# The RTK panel's logic: the debounced corrections alarm (fake clock), CRC errors by type.
+parkbot_add_qt_test(NAME test_rtk_units SOURCES test_rtk_units.cpp
+                    LIBS parkbot_comms parkbot_testsupport gnss_test_util LABEL unit TIMEOUT 30)

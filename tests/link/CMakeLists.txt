@@ -15,6 +15,10 @@ parkbot_add_qt_test(NAME test_link_lossy SOURCES test_link_lossy.cpp link_harnes
 parkbot_add_qt_test(NAME test_link_session SOURCES test_link_session.cpp link_harness.hpp
                     LIBS parkbot_comms parkbot_test_relay parkbot_testsupport LABEL integration TIMEOUT 60)
 parkbot_add_qt_test(NAME test_link_units SOURCES test_link_units.cpp LIBS parkbot_comms parkbot_testsupport LABEL unit TIMEOUT 30)
+# MAVLink signing end to end: key helpers, the real parkbot-onboard --sim child and parkbot trial.
+parkbot_add_qt_test(NAME test_link_signing_e2e SOURCES test_link_signing_e2e.cpp
+                    LIBS parkbot_comms parkbot_testsupport LABEL integration TIMEOUT 240)
+add_dependencies(test_link_signing_e2e parkbot parkbot-onboard)
 # node-mavlink as a third-party ground station (a real node subprocess).
 parkbot_add_qt_test(NAME test_link_gcs_node SOURCES test_link_gcs_node.cpp
                     LIBS parkbot_comms parkbot_testsupport LABEL integration TIMEOUT 60)

@@ -109,6 +109,7 @@ private slots:
     void blobCutBySideEdgeOffCentreIsTheNextLanes();
     void worldIsDeterministicAndOnTheLawn();
     void rakeRemovesWhatItPicks();
+    void regressionTreesAreKnownByTheirSpecies();
 };
 
 void TestPerception::ruleNeedsTenOfTenFrames()
@@ -246,6 +247,29 @@ void TestPerception::worldIsDeterministicAndOnTheLawn()
     RobotTruth pose;
     pose.position_m = {5, 5};
     QVERIFY(cv::norm(c1.render(a, pose), c2.render(b, pose), cv::NORM_INF) == 0);
+}
+
+// The demo park names its trees "oak" and "maple": they had no canopy or shade because only
+// names containing "tree" counted.
+void TestPerception::regressionTreesAreKnownByTheirSpecies()
+{
+    const Ring trunk{{10, 10}, {10, 11}, {11, 11}, {11, 10}};
+    const Ring bench{{20, 5}, {20, 6}, {22, 6}, {22, 5}};
+    const auto treesOf = [&](std::vector<std::string> names) {
+        std::vector<Obstacle> obstacles;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            Ring r = i == 0 ? trunk : bench;
+            obstacles.push_back({names[i], r});
+        }
+        const Field f("lawn", LocalFrame({37.0, -122.0, 0.0}), {{0, 0}, {30, 0}, {30, 20}, {0, 20}}, obstacles);
+        return SimWorld(f, WorldParameters{}).trees().size();
+    };
+    QCOMPARE(treesOf({"oak"}), std::size_t(1));
+    QCOMPARE(treesOf({"Old-Maple"}), std::size_t(1));
+    QCOMPARE(treesOf({"Tree 3"}), std::size_t(1));
+    QCOMPARE(treesOf({"oak", "bench"}), std::size_t(1));
+    QCOMPARE(treesOf({"trash-bin"}), std::size_t(0)); // "ash" is a tree only as a whole word
+    QCOMPARE(treesOf({"flower-bed"}), std::size_t(0));
 }
 
 void TestPerception::rakeRemovesWhatItPicks()

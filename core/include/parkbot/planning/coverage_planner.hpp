@@ -4,10 +4,12 @@
 // Deterministic: the same field and parameters give the same waypoints and digest on
 // every machine that runs this library (station and robot).
 
+#include "parkbot/core/error.hpp"
 #include "parkbot/core_export.hpp"
 #include "parkbot/field/field.hpp"
 #include "parkbot/planning/coverage_grid.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +45,16 @@ struct PlannerParams {
     double speed_mps = 0.5;         ///< driving speed for the time estimate, m/s
     double turnTime_s = 3.0;        ///< time per turn (90 or 180 degrees) for the estimate, s
     double maxCells = kMaxGridCells;
+    /// Optional: called from the planning thread between stages and inside the long loops
+    /// (at least every ~50 ms of work at 50 ha) with the fraction done, 0..1 (monotonic).
+    /// Returning false cancels: planCoverage then throws PlanCancelled. Never changes the plan.
+    std::function<bool(double fraction)> progress;
+};
+
+/// Thrown by planCoverage when PlannerParams::progress returned false.
+class PARKBOT_CORE_EXPORT PlanCancelled : public Error {
+public:
+    PlanCancelled();
 };
 
 struct PlanReport {
@@ -90,7 +102,7 @@ struct CoveragePlan {
 /// Plans the coverage of the field. Throws parkbot::Error (message says what and where)
 /// for: cell <= kMinCell_m, clearance < 0, a grid over maxCells (with the estimate and the
 /// smallest cell size that fits), a start outside the field, a free area smaller than one
-/// 2x2 block.
+/// 2x2 block; PlanCancelled when params.progress asked to stop.
 PARKBOT_CORE_EXPORT CoveragePlan planCoverage(const Field& field, const PlannerParams& params);
 
 /// Stable hash of waypoints: FNV-1a 64 over the count and each coordinate rounded to 1 mm

@@ -16,6 +16,10 @@ public:
     /// when the file cannot be opened, is not a SQLite database, or was written by a
     /// newer Parkbot (user_version above what this build knows: never downgraded).
     explicit Database(const std::string& path);
+    /// Read-only: never writes or migrates; throws when the file is missing or its schema
+    /// is not this build's (open it read-write once to migrate).
+    struct ReadOnly {};
+    Database(const std::string& path, ReadOnly);
     ~Database();
     Database(const Database&) = delete;
     Database& operator=(const Database&) = delete;
@@ -32,10 +36,12 @@ public:
     static int schemaVersion();
 
     sqlite3* handle() const { return db_; }
+    bool readOnly() const { return readOnly_; }
 
 private:
     std::string path_;
     sqlite3* db_ = nullptr;
+    bool readOnly_ = false;
 };
 
 } // namespace parkbot::records

@@ -1,7 +1,8 @@
 #pragma once
-// A trial's row in the records database (schema v1 `trials`): created when the trial starts,
-// completed when it ends. The streams of a trial (poses, frames, events) come with the
-// records issue; until then the trial's summary (JSON) goes into `notes`.
+// A trial's row in the records database, the short way (kept for callers written before the
+// records issue): created when the trial starts, completed when it ends. A JSON summary given to
+// endTrial goes into summary_json (its "outcome", or completed / failed from "ok", into
+// outcome); other text into notes. New code records through TrialRecorder (docs/records.md).
 
 #include "parkbot/records/database.hpp"
 

@@ -48,7 +48,11 @@ struct LinkStats {
     double loss = 0;                    ///< framesLost / (framesLost + framesIn), 0..1
     std::uint64_t crcErrors = 0;
     std::uint64_t bytesDropped = 0;     ///< outgoing, buffer full or no peer
-    std::uint64_t rejectedSignatures = 0;
+    std::uint64_t rejectedSignatures = 0; ///< all rejected frames (the sum of the three below)
+    std::uint64_t rejectedUnsigned = 0;     ///< unsigned frames on a link that requires signing
+    std::uint64_t rejectedBadSignature = 0; ///< signed with another key (or corrupted)
+    std::uint64_t rejectedReplayed = 0;     ///< timestamp not newer than the stream's, or over a minute old
+    std::uint64_t signedFramesIn = 0;       ///< received frames carrying a signature (accepted or not)
     RadioReport radio;
 };
 
@@ -59,6 +63,11 @@ public:
     void onFrameOut() { ++framesOut_; }
     void onDropped(std::uint64_t bytes) { dropped_ += bytes; }
     void onRejectedSignature() { ++rejected_; }
+    /// A rejected frame by reason (each also counts in rejectedSignatures).
+    void onRejectedUnsigned() { ++rejected_; ++rejectedUnsigned_; }
+    void onRejectedBadSignature() { ++rejected_; ++rejectedBad_; }
+    void onRejectedReplayed() { ++rejected_; ++rejectedReplayed_; }
+    void onSignedFrameIn() { ++signedIn_; }
     void setCrcErrors(std::uint64_t n) { crcErrors_ = n; }
     /// One received frame from sender (sysid, compid) with MAVLink sequence number seq.
     void onFrame(std::uint8_t sysid, std::uint8_t compid, std::uint8_t seq);
@@ -69,6 +78,7 @@ public:
 private:
     RateMeter in_, out_;
     std::uint64_t framesIn_ = 0, framesOut_ = 0, lost_ = 0, duplicate_ = 0, dropped_ = 0, rejected_ = 0, crcErrors_ = 0;
+    std::uint64_t rejectedUnsigned_ = 0, rejectedBad_ = 0, rejectedReplayed_ = 0, signedIn_ = 0;
     std::map<std::uint16_t, std::uint8_t> lastSeq_; ///< sysid << 8 | compid
     RadioReport radio_;
 };

@@ -32,6 +32,7 @@ std::unique_ptr<Transport> makeTransport(const LinkUrl& url);
 class MavlinkLink : public QObject {
     Q_OBJECT
 public:
+    static constexpr double kRejectionReport_s = 5.0;
     /// sysid/compid: who this end is on the link (robot 1/1, station 255/190 by convention).
     MavlinkLink(std::unique_ptr<Transport> transport, std::uint8_t sysid, std::uint8_t compid, QObject* parent = nullptr);
     /// From a link URL; throws parkbot::Error for a bad URL.
@@ -60,18 +61,32 @@ public:
     /// Signs every outgoing frame with key on linkId; with requireSigned, unsigned or
     /// badly signed incoming frames are dropped (counted in rejectedSignatures).
     void setSigning(const mavlink::SigningKey& key, std::uint8_t linkId, bool requireSigned);
+    /// Back to an unsigned link that accepts everything.
+    void clearSigning();
+    /// Whether outgoing frames are signed (a key is set).
+    bool isSigned() const { return signer_.has_value(); }
+    /// Whether unsigned incoming frames are refused (signed and not relaxed).
+    bool requiresSigned() const { return requireSigned_; }
 
     LinkStats statistics();
     const mavlink::ParserStats& parserStats() const { return parser_.stats(); }
 
 signals:
     void frameReceived(const parkbot::comms::mavlink::Frame& frame);
+    /// Every outgoing frame as it will go on the wire (signed if signing is on), emitted before
+    /// it is handed to the transport: a directly connected recorder commits it first.
+    void frameSent(const parkbot::comms::mavlink::Frame& frame);
     void connectedChanged(bool connected);
     void problem(const QString& message);
+    /// An incoming frame dropped by the signature check: why ("unsigned", "bad signature",
+    /// "replayed", "too old") and who sent it. Also summarised through problem(), at most
+    /// once every kRejectionReport_s so a flood of rejections does not flood the log.
+    void frameRejected(const QString& reason, quint8 sysid, quint8 compid);
 
 private:
     void onBytes(const QByteArray& bytes);
     void onFrame(mavlink::Frame&& frame);
+    void onRejected(mavlink::SignatureCheck check, const mavlink::Frame& frame);
     double now_s() const { return static_cast<double>(clock_.nsecsElapsed()) * 1e-9; }
 
     Transport* transport_ = nullptr; ///< lives on thread_, deleted there
@@ -86,6 +101,8 @@ private:
     QElapsedTimer clock_;
     std::optional<mavlink::Signer> signer_;
     std::optional<mavlink::SignatureVerifier> verifier_;
+    bool requireSigned_ = false;
+    double lastRejectionReport_s_ = -1e9;
 };
 
 } // namespace parkbot::comms::link

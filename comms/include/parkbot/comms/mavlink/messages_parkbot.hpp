@@ -117,6 +117,12 @@ struct ParkbotSimTruth {
     float crosstrack_rms_m = 0; ///< true robot from its path leg, during the mission
     float crosstrack_max_m = 0;
     std::uint8_t mission_done = 0; ///< 1 done, 0 the simulation ended first
+    // Dialect 0.3 extensions: live samples (parkbot-onboard --sim --truth-rate HZ).
+    float cmd_speed_mps = 0;        ///< the drive's commanded forward speed at time_usec, m/s
+    float cmd_yaw_rate_radps = 0;   ///< the drive's commanded yaw rate, rad/s counter-clockwise
+    std::uint64_t monotonic_usec = 0; ///< the robot computer's CLOCK_MONOTONIC when sampled, us
+    std::uint8_t live = 0;          ///< 1 a live sample during the run, 0 the end-of-trial report
+    std::uint8_t mission_state = 0; ///< mission::MissionState (as HEARTBEAT.custom_mode)
 
     template <class V> void visit(V& v)
     {
@@ -140,6 +146,11 @@ struct ParkbotSimTruth {
         v("crosstrack_rms_m", crosstrack_rms_m);
         v("crosstrack_max_m", crosstrack_max_m);
         v("mission_done", mission_done);
+        v("cmd_speed_mps", cmd_speed_mps);
+        v("cmd_yaw_rate_radps", cmd_yaw_rate_radps);
+        v("monotonic_usec", monotonic_usec);
+        v("live", live);
+        v("mission_state", mission_state);
     }
 };
 

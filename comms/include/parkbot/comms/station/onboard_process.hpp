@@ -21,6 +21,7 @@ struct OnboardSimOptions {
     double speedUp = 0.0;       ///< simulated seconds per wall second; 0 as fast as possible
     QStringList extraArguments; ///< passed on as they are (e.g. --paper-localizer)
     QString executable;         ///< empty: findOnboardExecutable()
+    bool exitWhenDone = true;   ///< --exit-when-done (a scripted trial); false keeps the robot up (the demo)
 };
 
 class OnboardProcess : public QObject {
@@ -39,6 +40,8 @@ public:
     void stop(int grace_ms = 3000);
     bool running() const { return process_.state() != QProcess::NotRunning; }
     QString commandLine() const { return commandLine_; }
+    /// The child's process id (0 when not running), e.g. for a test that kills it.
+    qint64 processId() const { return process_.processId(); }
 
 signals:
     void stderrLine(const QString& line);

@@ -23,6 +23,8 @@
 
 namespace parkbot::comms::station {
 
+class RobotPreparation;
+
 struct TrialRequest {
     Field field;                    ///< the field as the operator has it
     planning::PlannerParams params; ///< planner parameters (the start point is not sent)
@@ -56,7 +58,10 @@ struct TrialSummary {
     double navigation() const { return items ? double(drivenOver) / items : 0.0; }
     double detection() const { return drivenOver ? double(detected) / drivenOver : 0.0; }
     double pickup() const { return detected ? double(pickedOfDetected) / detected : 0.0; }
-    double total() const { return items ? double(picked) / items : 0.0; }
+    /// navigation x detection x pickup (Table IV nests); litter removed outside that chain is
+    /// removedOutsideChain(), reported separately.
+    double total() const { return items ? double(pickedOfDetected) / items : 0.0; }
+    int removedOutsideChain() const { return picked - pickedOfDetected; }
 };
 
 class TrialSupervisor : public QObject {
@@ -85,7 +90,7 @@ private:
     void onVehicle(vehicle::VehicleSession* v);
     void onFrame(const mavlink::Frame& f);
     void onState(const vehicle::VehicleState& s);
-    void setNextParameter();
+    void onPrepared(bool ok, const QString& error);
     void tick();
     void fail(const QString& why);
     void succeed();
@@ -97,8 +102,7 @@ private:
     planning::CoveragePlan plan_;
     vehicle::VehicleDirectory directory_;
     vehicle::VehicleSession* vehicle_ = nullptr;
-    vehicle::ParamClient* params_ = nullptr; ///< child of this, made with the vehicle
-    std::size_t nextParameter_ = 0;
+    RobotPreparation* preparation_ = nullptr; ///< child of this, made with the vehicle
     Stage stage_ = Stage::WaitingForRobot;
     QTimer ticker_;
     QElapsedTimer wall_, inStage_, sinceRobot_;

@@ -73,6 +73,9 @@ public:
 signals:
     void progress(quint64 id, std::uint16_t command, int percent);
     void finished(quint64 id, const parkbot::comms::vehicle::CommandOutcome& outcome);
+    /// Each transmission of a command (attempt 1 the first, 2.. the resends), for a display
+    /// of retries while the command is pending.
+    void transmitted(quint64 id, std::uint16_t command, int attempt);
 
 private:
     struct Pending {

@@ -43,16 +43,22 @@ struct RigSamples {
 
 struct TrialScore {
     int trash = 0;            ///< litter items in the world
-    int drivenOver = 0;       ///< litter the camera's patch passed over
+    // Table IV nests (driven over ⊇ detected ⊇ picked of detected), one criterion for all
+    // stages: any part of the item under the camera's patch.
+    int drivenOver = 0;       ///< litter the camera's patch passed over (any part of it)
     int detected = 0;         ///< of those, with a detection while the patch was on it
-    int picked = 0;           ///< litter picked up (all of it, for the total)
-    int pickedOfDetected = 0; ///< of the detected litter, picked up (for the pickup rate)
+    int picked = 0;           ///< litter removed, however (includes removedOutsideChain())
+    int pickedOfDetected = 0; ///< of the detected litter, picked up (pickup rate and total)
     int distractorsPicked = 0;
     int falseDetections = 0;  ///< detections with no litter in the patch
     double navigation() const { return trash ? double(drivenOver) / trash : 0.0; }
     double detection() const { return drivenOver ? double(detected) / drivenOver : 0.0; }
     double pickup() const { return detected ? double(pickedOfDetected) / detected : 0.0; }
-    double total() const { return trash ? double(picked) / trash : 0.0; }
+    /// navigation x detection x pickup: the litter removed through the whole chain.
+    double total() const { return trash ? double(pickedOfDetected) / trash : 0.0; }
+    /// Litter removed without having been driven over and detected (the rake took a neighbour):
+    /// reported beside the figures, never counted in total().
+    int removedOutsideChain() const { return picked - pickedOfDetected; }
 };
 
 class SimRig final : public autonomy::PickupActuator {
@@ -89,6 +95,8 @@ public:
 private:
     /// True when p lies in the camera's patch, grown by margin_m on every side.
     bool patchCovers(const RobotTruth& pose, Point2 p, double margin_m = 0.0) const;
+    /// How far an item reaches from its centre (m): half its longer side.
+    static double itemReach_m(const WorldItem& item);
 
     RigParameters p_;
     SimWorld world_;

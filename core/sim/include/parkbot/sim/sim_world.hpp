@@ -48,8 +48,10 @@ struct WorldParameters {
     double edgeClearance_m = 0.05;  ///< items lie at least this far inside the lawn
     double sunAzimuthCcwFromEast_rad = 0.6; ///< direction the light comes from
     double shadowLength_m = 3.0;    ///< how far a canopy's shadow is displaced on the ground
-    /// Obstacles whose name contains this are trees (their canopies shade the lawn).
-    std::string treeNameContains = "tree";
+    /// Obstacles named with one of these words (case-insensitive, whole words of the name,
+    /// e.g. "oak", "old-maple", "Tree 3") are trees: their canopies shade the lawn.
+    std::vector<std::string> treeWords = {"tree", "oak", "maple", "beech", "birch", "lime", "linden", "chestnut",
+                                          "pine", "plane", "elm", "ash", "willow", "poplar", "cedar", "yew"};
 };
 
 class SimWorld {

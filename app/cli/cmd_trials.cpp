@@ -1,0 +1,262 @@
+// parkbot trials list [--db F] [--json]
+// parkbot trials show ID [--db F] [--json]
+// parkbot trials delete ID [--db F]
+// parkbot trials note ID TEXT [--db F]
+// (export and import: cmd_trials_export.cpp). The records database of DESIGN.md §7.
+#include "cmd_trials.hpp"
+
+#include "cli_support.hpp"
+#include "command_registry.hpp"
+
+#include "parkbot/core/error.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QStandardPaths>
+#include <QTextStream>
+
+namespace parkbot::cli::trials {
+
+QString defaultDatabasePath()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
+        .filePath(QStringLiteral("parkbot/records.db"));
+}
+
+QCommandLineOption databaseOption()
+{
+    return QCommandLineOption(QStringLiteral("db"), QStringLiteral("Records database (default %1).").arg(defaultDatabasePath()),
+                              QStringLiteral("FILE"), defaultDatabasePath());
+}
+
+std::unique_ptr<records::SqliteTrialStore> openStore(const QString& path, bool create)
+{
+    if (!create && !QFileInfo::exists(path))
+        throw Error("records database " + path.toStdString() + ": no such file (--db FILE names it)");
+    if (create)
+        QDir().mkpath(QFileInfo(path).absolutePath());
+    records::SqliteStoreOptions o;
+    o.synchronousFull = true;
+    return std::make_unique<records::SqliteTrialStore>(path.toStdString(), o);
+}
+
+records::TrialId parseTrialId(const QString& text, QString* error)
+{
+    bool ok = false;
+    const qint64 id = text.toLongLong(&ok);
+    if (!ok || id <= 0) {
+        *error = QStringLiteral("'%1' is not a trial id (a positive integer; parkbot trials list shows them)").arg(text);
+        return 0;
+    }
+    return id;
+}
+
+namespace {
+
+QJsonValue optional(const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(QJsonValue::Null); }
+QJsonValue text(const std::string& s) { return s.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(QString::fromStdString(s)); }
+QJsonValue jsonOrNull(const std::string& s)
+{
+    const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString(s));
+    return d.isObject() ? QJsonValue(d.object()) : QJsonValue(QJsonValue::Null);
+}
+
+/// The contract's keys of `trials list` (DESIGN.md §8), exactly.
+QJsonObject listEntry(const records::TrialRow& t)
+{
+    return {{QStringLiteral("id"), qint64(t.id)},
+            {QStringLiteral("field"), QString::fromStdString(t.fieldName)},
+            {QStringLiteral("robot"), text(t.robotName)},
+            {QStringLiteral("started_utc"), QString::fromStdString(t.startedUtc)},
+            {QStringLiteral("ended_utc"), text(t.endedUtc)},
+            {QStringLiteral("outcome"), text(t.outcome)},
+            {QStringLiteral("navigation"), optional(t.figures.navigation)},
+            {QStringLiteral("detection"), optional(t.figures.detection)},
+            {QStringLiteral("pickup"), optional(t.figures.pickup)},
+            {QStringLiteral("total"), optional(t.figures.total)},
+            {QStringLiteral("duration_s"), optional(t.duration_s)}};
+}
+
+int list(const QStringList& args)
+{
+    const QString command = QStringLiteral("trials list");
+    QCommandLineParser parser;
+    const QCommandLineOption db = databaseOption();
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    const QCommandLineOption field(QStringLiteral("field"), QStringLiteral("Only trials on this field."), QStringLiteral("NAME"));
+    const QCommandLineOption outcome(QStringLiteral("outcome"),
+                                     QStringLiteral("Only trials with this outcome (completed, aborted, e-stopped, failed, "
+                                                    "interrupted, recording)."),
+                                     QStringLiteral("OUTCOME"));
+    parser.addOptions({db, json, field, outcome});
+    int code = 0;
+    if (!parseArgs(parser, command, args, &code))
+        return code;
+    try {
+        const auto store = openStore(parser.value(db));
+        records::TrialFilter filter;
+        filter.fieldName = parser.value(field).toStdString();
+        filter.outcome = parser.value(outcome).toStdString();
+        const auto rows = store->listTrials(filter);
+        if (parser.isSet(json)) {
+            QJsonArray a;
+            for (const auto& t : rows)
+                a.append(listEntry(t));
+            printJson({{QStringLiteral("trials"), a}});
+            return kExitOk;
+        }
+        QTextStream out(stdout);
+        const auto pct = [](const std::optional<double>& v) { return v ? QString::number(100 * *v, 'f', 0) + "%" : QString("-"); };
+        out << "  id  started (UTC)             outcome      nav  det  pick total  field / robot\n";
+        for (const auto& t : rows)
+            out << QString::number(t.id).rightJustified(4) << "  " << QString::fromStdString(t.startedUtc).leftJustified(25)
+                << ' ' << QString::fromStdString(t.outcome.empty() ? "recording" : t.outcome).leftJustified(12) << ' '
+                << pct(t.figures.navigation).rightJustified(4) << ' ' << pct(t.figures.detection).rightJustified(4) << ' '
+                << pct(t.figures.pickup).rightJustified(4) << ' ' << pct(t.figures.total).rightJustified(5) << "  "
+                << QString::fromStdString(t.fieldName) << " / " << QString::fromStdString(t.robotName) << '\n';
+        out << rows.size() << " trials in " << parser.value(db) << '\n';
+        return kExitOk;
+    } catch (const Error& e) {
+        return fail(command, QString::fromUtf8(e.what()));
+    }
+}
+
+int show(const QStringList& args)
+{
+    const QString command = QStringLiteral("trials show");
+    QCommandLineParser parser;
+    const QCommandLineOption db = databaseOption();
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({db, json});
+    parser.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("The trial (parkbot trials list)."));
+    int code = 0;
+    if (!parseArgs(parser, command, args, &code))
+        return code;
+    if (parser.positionalArguments().size() != 1)
+        return fail(command, QStringLiteral("expected one trial ID (see --help)"), kExitUsage);
+    QString error;
+    const records::TrialId id = parseTrialId(parser.positionalArguments()[0], &error);
+    if (!id)
+        return fail(command, error, kExitUsage);
+    try {
+        const auto store = openStore(parser.value(db));
+        const auto t = store->trial(id);
+        if (!t)
+            return fail(command, QStringLiteral("no trial %1 in %2").arg(id).arg(parser.value(db)));
+        const records::TrialCounts c = store->counts(id);
+        QJsonObject o = listEntry(*t);
+        o.insert(QStringLiteral("operator"), QString::fromStdString(t->operatorName));
+        o.insert(QStringLiteral("error"), QString::fromStdString(t->error));
+        o.insert(QStringLiteral("notes"), QString::fromStdString(t->notes));
+        o.insert(QStringLiteral("software_version"), QString::fromStdString(t->softwareVersion));
+        o.insert(QStringLiteral("model_version"), QString::fromStdString(t->modelVersion));
+        o.insert(QStringLiteral("thresholds"), jsonOrNull(t->thresholdsJson));
+        o.insert(QStringLiteral("field_version_id"), t->fieldVersionId ? QJsonValue(qint64(t->fieldVersionId)) : QJsonValue());
+        o.insert(QStringLiteral("plan_id"), t->planId ? QJsonValue(qint64(t->planId)) : QJsonValue());
+        o.insert(QStringLiteral("items"), t->figures.items);
+        o.insert(QStringLiteral("driven_over"), t->figures.drivenOver);
+        o.insert(QStringLiteral("detected"), t->figures.detected);
+        o.insert(QStringLiteral("picked_of_detected"), t->figures.pickedOfDetected);
+        o.insert(QStringLiteral("removed_outside_chain"), t->figures.removedOutsideChain);
+        o.insert(QStringLiteral("false_detections"), t->figures.falseDetections);
+        o.insert(QStringLiteral("distractors_picked"), t->figures.distractorsPicked);
+        o.insert(QStringLiteral("summary"), jsonOrNull(t->summaryJson));
+        o.insert(QStringLiteral("counts"), QJsonObject{{QStringLiteral("frames"), qint64(c.frames)},
+                                                       {QStringLiteral("poses"), qint64(c.poses)},
+                                                       {QStringLiteral("classifications"), qint64(c.classifications)},
+                                                       {QStringLiteral("detections"), qint64(c.detections)},
+                                                       {QStringLiteral("commands"), qint64(c.commands)},
+                                                       {QStringLiteral("events"), qint64(c.events)}});
+        if (parser.isSet(json)) {
+            printJson(o);
+            return kExitOk;
+        }
+        QTextStream out(stdout);
+        out << "trial " << id << " on " << QString::fromStdString(t->fieldName) << " (" << QString::fromStdString(t->robotName)
+            << ")\n  " << QString::fromStdString(t->startedUtc) << " .. " << QString::fromStdString(t->endedUtc) << "  "
+            << QString::fromStdString(t->outcome.empty() ? "recording" : t->outcome) << '\n';
+        if (!t->error.empty())
+            out << "  " << QString::fromStdString(t->error) << '\n';
+        if (t->figures.navigation)
+            out << "  Table IV: navigation " << t->figures.drivenOver << '/' << t->figures.items << ", detection "
+                << t->figures.detected << '/' << t->figures.drivenOver << ", pickup " << t->figures.pickedOfDetected << '/'
+                << t->figures.detected << ", total " << t->figures.pickedOfDetected << '/' << t->figures.items
+                << "; removed outside the chain " << t->figures.removedOutsideChain << '\n';
+        out << "  " << c.frames << " frames, " << c.poses << " poses, " << c.classifications << " classifications, "
+            << c.detections << " detections, " << c.commands << " commands, " << c.events << " events\n";
+        if (!t->notes.empty())
+            out << "  note: " << QString::fromStdString(t->notes) << '\n';
+        return kExitOk;
+    } catch (const Error& e) {
+        return fail(command, QString::fromUtf8(e.what()));
+    }
+}
+
+int removeTrial(const QStringList& args)
+{
+    const QString command = QStringLiteral("trials delete");
+    QCommandLineParser parser;
+    const QCommandLineOption db = databaseOption();
+    parser.addOptions({db});
+    parser.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("The trial to delete with all its rows."));
+    int code = 0;
+    if (!parseArgs(parser, command, args, &code))
+        return code;
+    if (parser.positionalArguments().size() != 1)
+        return fail(command, QStringLiteral("expected one trial ID (see --help)"), kExitUsage);
+    QString error;
+    const records::TrialId id = parseTrialId(parser.positionalArguments()[0], &error);
+    if (!id)
+        return fail(command, error, kExitUsage);
+    try {
+        openStore(parser.value(db))->deleteTrial(id);
+        progress(QStringLiteral("trial %1 deleted").arg(id));
+        return kExitOk;
+    } catch (const Error& e) {
+        return fail(command, QString::fromUtf8(e.what()));
+    }
+}
+
+int note(const QStringList& args)
+{
+    const QString command = QStringLiteral("trials note");
+    QCommandLineParser parser;
+    const QCommandLineOption db = databaseOption();
+    parser.addOptions({db});
+    parser.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("The trial."));
+    parser.addPositionalArgument(QStringLiteral("TEXT"), QStringLiteral("The note (replaces the trial's note)."));
+    int code = 0;
+    if (!parseArgs(parser, command, args, &code))
+        return code;
+    if (parser.positionalArguments().size() != 2)
+        return fail(command, QStringLiteral("expected a trial ID and the note's TEXT (see --help)"), kExitUsage);
+    QString error;
+    const records::TrialId id = parseTrialId(parser.positionalArguments()[0], &error);
+    if (!id)
+        return fail(command, error, kExitUsage);
+    try {
+        openStore(parser.value(db))->setNote(id, parser.positionalArguments()[1].toStdString());
+        return kExitOk;
+    } catch (const Error& e) {
+        return fail(command, QString::fromUtf8(e.what()));
+    }
+}
+
+int trialsCommand(const QStringList& args)
+{
+    return dispatchSubcommand(
+        QStringLiteral("trials"), args,
+        {{"list", "parkbot trials list [--db FILE] [--field NAME] [--outcome OUTCOME] [--json]", list},
+         {"show", "parkbot trials show ID [--db FILE] [--json]", show},
+         {"export", "parkbot trials export ID --format tlog|csv|geojson|mcap --out PATH [--db FILE] [--json]", exportTrial},
+         {"import", "parkbot trials import FILE.tlog [--db FILE] [--json]", importTrial},
+         {"delete", "parkbot trials delete ID [--db FILE]", removeTrial},
+         {"note", "parkbot trials note ID TEXT [--db FILE]", note}});
+}
+
+const CommandRegistration registration("trials", trialsCommand);
+
+} // namespace
+} // namespace parkbot::cli::trials

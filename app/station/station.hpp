@@ -1,0 +1,102 @@
+#pragma once
+// parkbot-station's wiring: the objects the station is made of and the connections between
+// them. The app layer only wires: every behaviour lives in ui (widgets, tools), comms (links,
+// sessions) and records (the database). main.cpp parses the command line into
+// StationOptions and runs a Station; the station's integration tests build one the same way.
+
+#include "parkbot/geo/point.hpp"
+
+#include <QList>
+#include <QObject>
+#include <QString>
+
+#include <memory>
+
+namespace parkbot::records {
+class Database;
+class FieldLibrary;
+} // namespace parkbot::records
+
+namespace parkbot::ui {
+class MainWindow;
+namespace tools {
+class FieldEditorController;
+class ProblemsPanel;
+} // namespace tools
+namespace planning {
+class PlanningPanel;
+}
+namespace livemap {
+class MessagesPanel;
+}
+} // namespace parkbot::ui
+
+namespace parkbot::station {
+
+class StationLive;
+
+struct StationOptions {
+    QString fieldPath;     ///< a field file to open (and plan) at start; empty: none
+    QString databasePath;  ///< the records database; empty: defaultDatabasePath()
+    QString linkUrl;       ///< connect at start (docs/link.md); empty: not connected
+    QString background;    ///< map background spec (map/background_factory.hpp); empty: the saved one
+    QString signingKeyPath; ///< MAVLink signing key file for the link
+    bool demo = false;     ///< start parkbot-onboard --sim and run the field by itself
+    double demoSpeedUp = 0; ///< the demo's speed-up; 0: one that ends the paper field in ~2 min
+};
+
+/// GenericDataLocation/parkbot/records.db, the same default as `parkbot trial`.
+QString defaultDatabasePath();
+
+class Station : public QObject {
+    Q_OBJECT
+public:
+    explicit Station(StationOptions options, QObject* parent = nullptr);
+    ~Station() override;
+
+    /// Opens the database, the background, the field, the link or the demo as the options
+    /// say. Problems become visible messages (the station still starts); returns false only
+    /// when nothing useful can run (reported in *error).
+    bool start(QString* error = nullptr);
+
+    ui::MainWindow* window() const { return window_.get(); }
+    ui::tools::FieldEditorController* editor() const { return editor_; }
+    ui::planning::PlanningPanel* planning() const { return planning_; }
+    ui::livemap::MessagesPanel* messages() const { return messages_; }
+    records::Database* database() const { return database_.get(); }
+    StationLive* live() const { return live_; }
+
+    /// Opens a field file into the editor and plans it when it is valid.
+    bool openField(const QString& path);
+    /// Replaces the map background (see map/background_factory.hpp); false with a message.
+    bool setBackground(const QString& spec);
+
+signals:
+    /// Something the operator should know about (also in the messages panel).
+    void stationEvent(int severity, const QString& text);
+
+private:
+    void buildPart1();
+    void buildMenus();
+    void arrangeDocks();
+    void openDatabase();
+    void report(int severity, const QString& text);
+    void showFieldLibrary();
+    void saveFieldAs();
+    void exportPlan(bool qgc);
+    void fieldValidityChanged();
+    void openRecordedRing(const QList<parkbot::GeoPoint>& ring);
+
+    StationOptions options_;
+    std::unique_ptr<ui::MainWindow> window_;
+    std::unique_ptr<records::Database> database_;
+    std::unique_ptr<records::FieldLibrary> library_;
+    ui::tools::FieldEditorController* editor_ = nullptr;
+    ui::tools::ProblemsPanel* problems_ = nullptr;
+    ui::planning::PlanningPanel* planning_ = nullptr;
+    ui::livemap::MessagesPanel* messages_ = nullptr;
+    StationLive* live_ = nullptr;
+    bool planOnValid_ = false;
+};
+
+} // namespace parkbot::station

@@ -1,0 +1,123 @@
+#pragma once
+// The live half of the station's wiring (DESIGN.md §4 "Run" and "Record"): the connection, the
+// active robot's monitor, readiness line and commands (comms LiveStation), the live map layers
+// and panels (ui/live, ui/livemap), RTK corrections, recording a boundary by driving, link
+// signing, the demo, and the trial's recording into the records database (TrialRecorder +
+// LinkRecorder on the link, so every frame is on disk before the GUI shows it).
+
+#include "parkbot/field/field.hpp"
+
+#include <QObject>
+#include <QHash>
+#include <QList>
+#include <QPointer>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace parkbot::comms::link {
+class MavlinkLink;
+}
+namespace parkbot::comms::station {
+class LiveStation;
+class DemoController;
+class BoundaryRecorder;
+class RobotMonitor;
+struct RobotSnapshot;
+} // namespace parkbot::comms::station
+namespace parkbot::gnss {
+class RtkCorrectionsSession;
+}
+namespace parkbot::records {
+class TrialRecorder;
+}
+namespace parkbot::ui {
+class MainWindow;
+namespace livemap {
+class CameraPanel;
+class CoverageLayer;
+class DetectionLayer;
+class MessagesPanel;
+class RobotLayer;
+class TrailLayer;
+} // namespace livemap
+namespace live {
+class CommandPanel;
+class ManualDriveController;
+class ReadinessBar;
+class StatusPanel;
+} // namespace live
+namespace security {
+class SigningStatusIndicator;
+}
+} // namespace parkbot::ui
+
+namespace parkbot::station {
+
+class StationLive : public QObject {
+    Q_OBJECT
+public:
+    StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& messages, QObject* parent = nullptr);
+    ~StationLive() override;
+
+    comms::station::LiveStation& live() { return *live_; }
+    records::TrialRecorder* recorder() const { return recorder_.get(); }
+    ui::live::ReadinessBar* readinessBar() const { return readiness_; }
+    ui::live::CommandPanel* commandPanel() const { return commands_; }
+    ui::live::StatusPanel* statusPanel() const { return status_; }
+    ui::livemap::CameraPanel* cameraPanel() const { return camera_; }
+    ui::livemap::RobotLayer* robotLayer() const { return robot_; }
+    comms::station::DemoController* demo() const { return demo_; }
+
+    /// Opens the records database for trials (a failure is a visible message; the station goes on).
+    void openRecords(const QString& path);
+    /// Signs the link with the key in this file (from --signing-key); false with *error.
+    bool setSigningKeyFile(const QString& path, QString* error);
+    /// The field the robot will run (the editor's valid field); ignored during a run.
+    void setField(const std::optional<Field>& field);
+    bool connectTo(const QString& url);
+    /// parkbot-station --demo: the simulated robot as a child process runs fieldPath by itself.
+    void startDemo(const QString& fieldPath, double speedUp);
+
+signals:
+    /// The demo (or a boundary recording) wants a field opened in the editor.
+    void openFieldRequested(const QString& path);
+    /// A ring recorded by driving, WGS84, to open in the editor as a new field.
+    void recordedBoundary(const QList<parkbot::GeoPoint>& ring);
+
+private:
+    void buildPanels();
+    void buildMenus();
+    void onLinkCreated(comms::link::MavlinkLink* link);
+    void onMonitor(comms::station::RobotMonitor* monitor);
+    void onSnapshot(const comms::station::RobotSnapshot& s);
+    void report(int severity, const QString& text);
+    void chooseSigning();
+
+    ui::MainWindow& window_;
+    ui::livemap::MessagesPanel& messages_;
+    std::unique_ptr<comms::station::LiveStation> live_;
+    std::unique_ptr<records::TrialRecorder> recorder_;
+    std::unique_ptr<gnss::RtkCorrectionsSession> rtk_;
+    std::unique_ptr<comms::station::BoundaryRecorder> boundary_;
+    comms::station::DemoController* demo_ = nullptr;
+    ui::live::ReadinessBar* readiness_ = nullptr;
+    ui::live::CommandPanel* commands_ = nullptr;
+    ui::live::StatusPanel* status_ = nullptr;
+    ui::live::ManualDriveController* drive_ = nullptr;
+    ui::livemap::CameraPanel* camera_ = nullptr;
+    ui::livemap::RobotLayer* robot_ = nullptr;
+    ui::livemap::TrailLayer* trail_ = nullptr;
+    ui::livemap::CoverageLayer* coverage_ = nullptr;
+    ui::livemap::DetectionLayer* detections_ = nullptr;
+    ui::security::SigningStatusIndicator* signingIndicator_ = nullptr;
+    QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
+    std::optional<Field> field_;
+    QString fieldGeoJson_;
+    int missionState_ = -1;
+    double lastPoseTime_s_ = -1;
+    QHash<int, double> detectionTime_s_;
+};
+
+} // namespace parkbot::station

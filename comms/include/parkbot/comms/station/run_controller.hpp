@@ -1,0 +1,117 @@
+#pragma once
+// The operator's commands to the active robot, each with a visible outcome: upload (planner
+// parameters + fence + plan digest check, through RobotPreparation exactly as `parkbot trial`),
+// arm, start, pause, resume, abort, e-stop, clear e-stop, rake cycle, brush on/off. Every command
+// reports pending (with each retry), acknowledged (with its latency) or failed (with the reason)
+// through commandChanged(), keyed by a short name ("arm", "estop", ...).
+//
+// E-stop has a CommandSender of its own with a 50 ms resend interval: it never queues behind
+// another command with the same number (an arm or disarm is MAV_CMD 400 too), and at 30 % loss a
+// copy gets through within 150 ms with p = 0.99. It is latched on the robot until cleared.
+//
+// A run that starts (start acknowledged) is a trial: the record hooks, when set, are called at
+// its start and end (the app wires them to the records database; comms has no database).
+
+#include "parkbot/comms/vehicle/command_sender.hpp"
+#include "parkbot/comms/vehicle/vehicle_session.hpp"
+#include "parkbot/field/field.hpp"
+#include "parkbot/planning/coverage_planner.hpp"
+
+#include <QJsonObject>
+#include <QObject>
+#include <QPointer>
+#include <QString>
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace parkbot::comms::station {
+
+class RobotPreparation;
+
+/// Where trials go: begin returns the trial id (or throws parkbot::Error), end completes it.
+struct TrialRecordHooks {
+    std::function<qint64(const QString& fieldName, const QString& fieldGeoJson)> begin;
+    /// outcome: completed|aborted|e-stopped|failed|interrupted (DESIGN.md §8)
+    std::function<void(qint64 trialId, const QString& outcome, const QJsonObject& summary)> end;
+};
+
+/// MAV_CMD_USER_2 (31011) param1: the pickup hardware by hand (docs/protocol.md).
+inline constexpr std::uint16_t kCmdPickupHardware = 31011;
+inline constexpr float kPickupRakeCycle = 1.0f, kPickupBrushOn = 2.0f, kPickupBrushOff = 3.0f;
+
+class RunController : public QObject {
+    Q_OBJECT
+public:
+    enum class CommandState { Pending, Acknowledged, Failed };
+    explicit RunController(QObject* parent = nullptr);
+    ~RunController() override;
+
+    /// The link and robot commands go to (nullptr: none; commands then fail at once, saying so).
+    void setVehicle(link::MavlinkLink* link, vehicle::VehicleSession* vehicle);
+    /// The field to run and the planner parameters; plans the station's own copy. False (and
+    /// *error) when the field cannot be planned.
+    bool setField(const Field& field, const planning::PlannerParams& params, QString* error = nullptr);
+    bool hasField() const { return field_.has_value(); }
+    QString stationDigest() const;
+    const planning::CoveragePlan* stationPlan() const { return plan_.get(); }
+    bool fieldUploaded() const { return uploaded_; }
+    void setRecordHooks(TrialRecordHooks hooks) { hooks_ = std::move(hooks); }
+    qint64 currentTrial() const { return trialId_; }
+
+public slots:
+    void upload();
+    void arm();
+    void disarm();
+    void start();
+    void pause();
+    void resume();
+    void abort();
+    void estop();
+    void resetEStop();
+    void rakeCycle();
+    void setBrush(bool on);
+
+signals:
+    /// state: CommandState as int; attempts: transmissions so far; latency_ms: first
+    /// transmission to the ack (-1 while pending); detail: result or reason in words.
+    void commandChanged(const QString& key, int state, int attempts, double latency_ms, const QString& detail);
+    /// Upload progress: RobotPreparation::Step as int and its name.
+    void uploadStep(int step, const QString& name);
+    /// setField() planned a field (true) or could not (false).
+    void fieldLoadedChanged(bool loaded);
+    void fieldUploadedChanged(bool uploaded);
+    void digestsAgreeChanged(bool agree);
+    /// A command answered at its first attempt: the link's round trip, ms.
+    void roundTrip(double ms);
+    void trialStarted(qint64 trialId);
+    void trialEnded(qint64 trialId, const QString& outcome);
+    /// Station events for the messages panel (MAV_SEVERITY numbers: 3 error, 4 warning, 6 info).
+    void message(int severity, const QString& text);
+
+private:
+    void send(const QString& key, std::uint16_t command, std::initializer_list<float> params, bool viaEStopSender = false);
+    void report(const QString& key, CommandState state, int attempts, double latency_ms, const QString& detail);
+    void onVehicleState(const vehicle::VehicleState& s);
+    void endTrial(const QString& outcome);
+    void setUploaded(bool uploaded, bool agree);
+
+    link::MavlinkLink* link_ = nullptr;
+    QPointer<vehicle::VehicleSession> vehicle_;
+    std::unique_ptr<vehicle::CommandSender> estopSender_;
+    QMetaObject::Connection stateConnection_, transmitConnection_;
+    std::optional<Field> field_;
+    planning::PlannerParams params_;
+    std::unique_ptr<planning::CoveragePlan> plan_;
+    RobotPreparation* preparation_ = nullptr;
+    bool uploaded_ = false;
+    std::map<quint64, QString> keyOf_; ///< main sender's command id -> key
+    TrialRecordHooks hooks_;
+    qint64 trialId_ = 0;
+    QString pendingOutcome_; ///< set by abort / e-stop, used when the run ends
+    std::uint32_t lastMode_ = 0;
+    std::uint32_t nonce_ = 0; ///< param7 of each new command (1..1e6, exact in a float)
+};
+
+} // namespace parkbot::comms::station

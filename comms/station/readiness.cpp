@@ -1,0 +1,115 @@
+#include "parkbot/comms/station/readiness.hpp"
+
+#include "parkbot/mission/mission_state_machine.hpp"
+
+#include <QCoreApplication>
+
+namespace parkbot::comms::station {
+
+using mission::MissionState;
+
+namespace {
+QString tr(const char* s) { return QCoreApplication::translate("parkbot::comms::station::Readiness", s); }
+} // namespace
+
+QString readinessName(ReadinessState s)
+{
+    switch (s) {
+    case ReadinessState::NotConnected: return tr("Not connected");
+    case ReadinessState::NotReady: return tr("Not ready");
+    case ReadinessState::Ready: return tr("Ready");
+    case ReadinessState::Running: return tr("Running");
+    case ReadinessState::Paused: return tr("Paused");
+    case ReadinessState::LinkLost: return tr("Link lost");
+    case ReadinessState::Done: return tr("Done");
+    }
+    return {};
+}
+
+ReadinessReport evaluateReadiness(const ReadinessInputs& in)
+{
+    ReadinessReport r;
+    if (!in.linkOpen) {
+        r.state = ReadinessState::NotConnected;
+        r.reasons << tr("no link open");
+        return r;
+    }
+    if (!in.robotKnown) {
+        r.state = ReadinessState::NotConnected;
+        r.reasons << tr("waiting for a robot's heartbeat");
+        return r;
+    }
+    const RobotSnapshot& s = in.robot;
+    if (!s.linkAlive) {
+        r.state = ReadinessState::LinkLost;
+        r.reasons << tr("no heartbeat from robot %1 for 3 s").arg(s.sysid);
+        return r;
+    }
+    const auto mode = static_cast<MissionState>(s.missionState);
+    switch (mode) {
+    case MissionState::Running:
+    case MissionState::Picking:
+        r.state = ReadinessState::Running;
+        if (mode == MissionState::Picking)
+            r.reasons << tr("picking up");
+        return r;
+    case MissionState::Holding:
+        r.state = ReadinessState::Running;
+        r.reasons << tr("holding: a failsafe stopped the robot (see messages)");
+        return r;
+    case MissionState::Paused: r.state = ReadinessState::Paused; return r;
+    case MissionState::Done: r.state = ReadinessState::Done; return r;
+    default: break;
+    }
+    if (mode == MissionState::EStopped)
+        r.reasons << tr("e-stop latched (clear it to continue)");
+    if (in.requireRtkFixed && s.fixType != 6)
+        r.reasons << (s.fixType == 5   ? tr("no RTK fix (RTK float)")
+                      : s.fixType == 4 ? tr("no RTK fix (DGPS)")
+                      : s.fixType < 0  ? tr("no RTK fix (no GNSS report yet)")
+                                       : tr("no RTK fix"));
+    if (!in.fieldLoaded)
+        r.reasons << tr("no field");
+    else if (!in.fieldUploaded)
+        r.reasons << tr("field not uploaded");
+    else if (!in.digestsAgree)
+        r.reasons << tr("plan digests differ");
+    if (s.battery_pct >= 0 && s.battery_pct < in.minBattery_pct)
+        r.reasons << tr("battery low (%1 %)").arg(s.battery_pct, 0, 'f', 0);
+    r.state = r.reasons.isEmpty() ? ReadinessState::Ready : ReadinessState::NotReady;
+    return r;
+}
+
+Readiness::Readiness(QObject* parent)
+    : QObject(parent)
+{
+    report_ = evaluateReadiness(in_);
+}
+
+void Readiness::setLinkOpen(bool open)
+{
+    in_.linkOpen = open;
+    if (!open) {
+        in_.robotKnown = false;
+        in_.fieldUploaded = false;
+        in_.digestsAgree = false;
+    }
+    update();
+}
+void Readiness::setRobotKnown(bool known) { in_.robotKnown = known; update(); }
+void Readiness::setSnapshot(const RobotSnapshot& s) { in_.robot = s; update(); }
+void Readiness::setFieldLoaded(bool loaded) { in_.fieldLoaded = loaded; update(); }
+void Readiness::setFieldUploaded(bool uploaded) { in_.fieldUploaded = uploaded; update(); }
+void Readiness::setDigestsAgree(bool agree) { in_.digestsAgree = agree; update(); }
+
+void Readiness::update()
+{
+    const ReadinessReport next = evaluateReadiness(in_);
+    if (announced_ && next == report_)
+        return;
+    report_ = next;
+    announced_ = true;
+    emit changed(static_cast<int>(report_.state), readinessName(report_.state), report_.reasons);
+}
+
+} // namespace parkbot::comms::station

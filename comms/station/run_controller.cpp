@@ -1,0 +1,247 @@
+#include "parkbot/comms/station/run_controller.hpp"
+
+#include "parkbot/comms/station/robot_preparation.hpp"
+#include "parkbot/comms/vehicle/field_fence.hpp"
+#include "parkbot/comms/vehicle/mav_enums.hpp"
+#include "parkbot/comms/vehicle/planner_parameters.hpp"
+#include "parkbot/core/error.hpp"
+#include "parkbot/field/field_io.hpp"
+#include "parkbot/mission/mission_state_machine.hpp"
+
+#include <QElapsedTimer>
+
+namespace parkbot::comms::station {
+
+using mission::MissionState;
+namespace cmd = vehicle::cmd;
+
+namespace {
+// app/onboard/command_bridge.hpp: the robot's meaning of these parameters
+constexpr float kForceDisarmMagic = 21196.0f;
+constexpr float kUserAbort = 1.0f;
+constexpr float kUserResetEStop = 2.0f;
+constexpr double kDigestWait_s = 30.0;
+} // namespace
+
+RunController::RunController(QObject* parent)
+    : QObject(parent)
+{
+}
+
+RunController::~RunController() = default;
+
+void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession* v)
+{
+    if (v == vehicle_ && link == link_)
+        return;
+    disconnect(stateConnection_);
+    disconnect(transmitConnection_);
+    delete preparation_;
+    preparation_ = nullptr;
+    estopSender_.reset();
+    keyOf_.clear();
+    if (trialId_)
+        endTrial(QStringLiteral("interrupted"));
+    link_ = link;
+    vehicle_ = v;
+    setUploaded(false, false);
+    if (!v || !link)
+        return;
+    lastMode_ = v->state().customMode;
+    vehicle::CommandSender::Options fast;
+    fast.ackTimeout_ms = 50;
+    fast.maxAttempts = 60; // 3 s, like the other commands
+    estopSender_ = std::make_unique<vehicle::CommandSender>(*link, v->sysid(), v->compid(), fast);
+    connect(estopSender_.get(), &vehicle::CommandSender::transmitted, this, [this](quint64, std::uint16_t, int attempt) {
+        report(QStringLiteral("estop"), CommandState::Pending, attempt, -1, tr("sent"));
+    });
+    stateConnection_ = connect(v, &vehicle::VehicleSession::stateChanged, this, &RunController::onVehicleState);
+    transmitConnection_ = connect(&v->commands(), &vehicle::CommandSender::transmitted, this,
+                                  [this](quint64 id, std::uint16_t, int attempt) {
+                                      const auto k = keyOf_.find(id);
+                                      if (k != keyOf_.end())
+                                          report(k->second, CommandState::Pending, attempt, -1,
+                                                 attempt == 1 ? tr("sent") : tr("no answer yet, resent"));
+                                  });
+}
+
+bool RunController::setField(const Field& field, const planning::PlannerParams& params, QString* error)
+{
+    try {
+        auto plan = std::make_unique<planning::CoveragePlan>(
+            planning::planCoverage(vehicle::fieldAsTheRobotSeesIt(field), vehicle::asSentOverMavlink(params)));
+        field_ = field;
+        params_ = params;
+        plan_ = std::move(plan);
+        setUploaded(false, false);
+        emit fieldLoadedChanged(true);
+        return true;
+    } catch (const Error& e) {
+        if (error)
+            *error = QString::fromUtf8(e.what());
+        emit message(3, tr("Cannot plan %1: %2").arg(QString::fromStdString(field.name()), QString::fromUtf8(e.what())));
+        emit fieldLoadedChanged(hasField());
+        return false;
+    }
+}
+
+QString RunController::stationDigest() const { return plan_ ? QString::fromStdString(plan_->report.digest) : QString(); }
+
+void RunController::setUploaded(bool uploaded, bool agree)
+{
+    const bool changed = uploaded != uploaded_;
+    uploaded_ = uploaded;
+    if (changed)
+        emit fieldUploadedChanged(uploaded);
+    emit digestsAgreeChanged(agree);
+}
+
+void RunController::report(const QString& key, CommandState state, int attempts, double latency_ms, const QString& detail)
+{
+    emit commandChanged(key, static_cast<int>(state), attempts, latency_ms, detail);
+}
+
+void RunController::upload()
+{
+    const QString key = QStringLiteral("upload");
+    if (!vehicle_ || !link_)
+        return report(key, CommandState::Failed, 0, -1, tr("no robot connected"));
+    if (!field_ || !plan_)
+        return report(key, CommandState::Failed, 0, -1, tr("no field loaded"));
+    delete preparation_;
+    setUploaded(false, false);
+    preparation_ = new RobotPreparation(*link_, *vehicle_, *field_, params_, plan_->report.digest,
+                                        plan_->waypoints_local.size(), kDigestWait_s, this);
+    auto* clock = new QElapsedTimer;
+    clock->start();
+    connect(preparation_, &RobotPreparation::stepEntered, this, [this, key](int step, const QString& name) {
+        emit uploadStep(step, name);
+        report(key, CommandState::Pending, 1, -1, name);
+    });
+    connect(preparation_, &RobotPreparation::progress, this, [this](const QString& line) { emit message(6, line); });
+    connect(preparation_, &RobotPreparation::finished, this, [this, key, clock](bool ok, const QString& error) {
+        const double ms = double(clock->nsecsElapsed()) * 1e-6;
+        delete clock;
+        if (ok) {
+            setUploaded(true, true);
+            report(key, CommandState::Acknowledged, 1, ms, tr("plan digests agree: %1").arg(stationDigest()));
+        } else {
+            setUploaded(false, false);
+            report(key, CommandState::Failed, 1, ms, error);
+            emit message(3, tr("Upload failed: %1").arg(error));
+        }
+    });
+    preparation_->start();
+}
+
+void RunController::send(const QString& key, std::uint16_t command, std::initializer_list<float> params, bool viaEStopSender)
+{
+    if (!vehicle_ || !link_)
+        return report(key, CommandState::Failed, 0, -1, tr("no robot connected"));
+    auto done = [this, key](const vehicle::CommandOutcome& o) {
+        const double ms = o.elapsed_s * 1000.0;
+        if (o.success()) {
+            report(key, CommandState::Acknowledged, o.attempts, ms, tr("accepted"));
+            if (o.attempts == 1)
+                emit roundTrip(ms);
+            if (key == QStringLiteral("start") && !trialId_ && hooks_.begin && field_) {
+                try {
+                    trialId_ = hooks_.begin(QString::fromStdString(field_->name()),
+                                            QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field_})));
+                    pendingOutcome_.clear();
+                    emit trialStarted(trialId_);
+                } catch (const Error& e) {
+                    emit message(3, tr("The trial could not be recorded: %1").arg(QString::fromUtf8(e.what())));
+                }
+            }
+        } else {
+            const QString why = o.acked ? tr("refused by the robot (%1)").arg(QString::fromLatin1(vehicle::mavResultName(o.result)))
+                                        : tr("no answer after %1 attempts").arg(o.attempts);
+            report(key, CommandState::Failed, o.attempts, ms, why);
+            emit message(4, tr("%1: %2").arg(key, why));
+        }
+    };
+    // param7 (reserved in every command sent here) carries a nonce: the robot's CommandReceiver
+    // takes a command equal to one of the last 5 s whose executed copy was a resend for a late
+    // copy of it and only answers it; an operator repeating e-stop, clear, arm within 5 s on a
+    // lossy link would otherwise get "accepted" for a command never executed. Resends keep the
+    // nonce, so they are still recognised.
+    mavlink::msg::CommandLong c;
+    c.command = command;
+    float* fields[6] = {&c.param1, &c.param2, &c.param3, &c.param4, &c.param5, &c.param6};
+    int n = 0;
+    for (float p : params)
+        if (n < 6)
+            *fields[n++] = p;
+    nonce_ = nonce_ % 1000000 + 1;
+    c.param7 = static_cast<float>(nonce_);
+    if (viaEStopSender) {
+        estopSender_->send(c, done);
+        return;
+    }
+    auto idHolder = std::make_shared<quint64>(0); // the id is known only once send() returns
+    const quint64 id = vehicle_->commands().send(c, [this, done, idHolder](const vehicle::CommandOutcome& o) {
+        keyOf_.erase(*idHolder);
+        done(o);
+    });
+    *idHolder = id;
+    keyOf_[id] = key;
+    report(key, CommandState::Pending, 1, -1, tr("sent"));
+}
+
+void RunController::arm() { send(QStringLiteral("arm"), cmd::kComponentArmDisarm, {1.0f}); }
+void RunController::disarm() { send(QStringLiteral("disarm"), cmd::kComponentArmDisarm, {0.0f}); }
+void RunController::start() { send(QStringLiteral("start"), cmd::kMissionStart, {}); }
+void RunController::pause() { send(QStringLiteral("pause"), cmd::kDoPauseContinue, {0.0f}); }
+void RunController::resume() { send(QStringLiteral("resume"), cmd::kDoPauseContinue, {1.0f}); }
+void RunController::abort()
+{
+    pendingOutcome_ = QStringLiteral("aborted");
+    send(QStringLiteral("abort"), cmd::kUser1, {kUserAbort});
+}
+void RunController::estop()
+{
+    pendingOutcome_ = QStringLiteral("e-stopped");
+    send(QStringLiteral("estop"), cmd::kComponentArmDisarm, {0.0f, kForceDisarmMagic}, true);
+}
+void RunController::resetEStop() { send(QStringLiteral("reset-estop"), cmd::kUser1, {kUserResetEStop}); }
+void RunController::rakeCycle() { send(QStringLiteral("rake"), kCmdPickupHardware, {kPickupRakeCycle}); }
+void RunController::setBrush(bool on) { send(QStringLiteral("brush"), kCmdPickupHardware, {on ? kPickupBrushOn : kPickupBrushOff}); }
+
+void RunController::onVehicleState(const vehicle::VehicleState& s)
+{
+    if (s.customMode == lastMode_)
+        return;
+    const auto from = static_cast<MissionState>(lastMode_);
+    lastMode_ = s.customMode;
+    const auto mode = static_cast<MissionState>(s.customMode);
+    if (!trialId_)
+        return;
+    if (mode == MissionState::Done)
+        endTrial(QStringLiteral("completed"));
+    else if (mode == MissionState::EStopped)
+        endTrial(QStringLiteral("e-stopped"));
+    else if (mode == MissionState::Idle && from != MissionState::Idle)
+        endTrial(pendingOutcome_.isEmpty() ? QStringLiteral("aborted") : pendingOutcome_);
+}
+
+void RunController::endTrial(const QString& outcome)
+{
+    const qint64 id = trialId_;
+    trialId_ = 0;
+    if (!id)
+        return;
+    if (hooks_.end) {
+        QJsonObject summary{{QStringLiteral("outcome"), outcome},
+                            {QStringLiteral("digest"), stationDigest()},
+                            {QStringLiteral("started_from"), QStringLiteral("parkbot-station")}};
+        try {
+            hooks_.end(id, outcome, summary);
+        } catch (const Error& e) {
+            emit message(3, tr("The end of trial %1 could not be recorded: %2").arg(id).arg(QString::fromUtf8(e.what())));
+        }
+    }
+    emit trialEnded(id, outcome);
+}
+
+} // namespace parkbot::comms::station

@@ -1,0 +1,257 @@
+// A simulated trial recorded by the real `parkbot trial` (the real parkbot-onboard --sim child,
+// loopback UDP) and read back through `parkbot trials`: list/show with exactly the contract's
+// keys, the tlog export parsed by node-mavlink (zero CRC errors, the database's frame count),
+// the MCAP export read by @mcap/core (the database's message counts), CSV with time first, and
+// the exported tlog imported again as a trial whose GeoJSON export has its track.
+#include "parkbot/records/sqlite_trial_store.hpp"
+#include "process_run.hpp"
+#include "test_data.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <limits>
+#include <set>
+
+using namespace parkbot;
+
+namespace {
+
+QJsonObject lastJson(const QByteArray& out)
+{
+    const QList<QByteArray> lines = out.trimmed().split('\n');
+    return QJsonDocument::fromJson(lines.isEmpty() ? QByteArray() : lines.last()).object();
+}
+
+QJsonObject node(const QString& script, const QString& file)
+{
+    const QString path = test::sourceFile(QStringLiteral("tools/records/") + script);
+    if (!QFile::exists(test::sourceFile(QStringLiteral("tools/node_modules/@mcap/core/package.json"))))
+        QTest::qFail("@mcap/core is not installed in tools/node_modules: run scripts/bootstrap", __FILE__, __LINE__);
+    const auto r = test::runProcess(QStringLiteral("node"), {path, file}, 60000);
+    if (!r.finished || r.exitCode != 0)
+        QTest::qFail(qPrintable(QStringLiteral("node %1 failed: %2").arg(script, QString::fromUtf8(r.err))), __FILE__, __LINE__);
+    return lastJson(r.out);
+}
+
+std::set<QString> keys(const QJsonObject& o)
+{
+    std::set<QString> k;
+    for (auto it = o.begin(); it != o.end(); ++it)
+        k.insert(it.key());
+    return k;
+}
+
+} // namespace
+
+class TestRecordsExport : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void listAndShowKeepTheContract();
+    void tlogExportParsesInNodeMavlink();
+    void mcapExportReadsBackWithMcapCore();
+    void csvHasOneFilePerTableTimeFirst();
+    void importedTlogExportsItsTrack();
+    void badInputIsRefused();
+
+private:
+    QTemporaryDir dir_;
+    QString db_;
+    qint64 trial_ = 0;
+    records::TrialCounts counts_;
+};
+
+void TestRecordsExport::initTestCase()
+{
+    db_ = dir_.filePath(QStringLiteral("records.db"));
+    const auto r = test::runParkbot({QStringLiteral("trial"), test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")),
+                                     QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--db"), db_,
+                                     QStringLiteral("--json")},
+                                    240000);
+    QVERIFY2(r.finished && r.exitCode == 0, r.err.right(3000).constData());
+    trial_ = lastJson(r.out).value(QLatin1String("trial_id")).toInteger();
+    QVERIFY(trial_ > 0);
+    records::SqliteTrialStore store(db_.toStdString(), {true});
+    counts_ = store.counts(trial_);
+    QVERIFY(counts_.frames > 1000);
+    QVERIFY(counts_.poses > 10);
+    QVERIFY(counts_.classifications > 100);
+    QVERIFY(counts_.commands >= 2); // arm, start: recorded before they were sent
+    QVERIFY(counts_.groundTruth >= 1); // the simulation truth
+    const auto row = store.trial(trial_);
+    QCOMPARE(row->outcome, std::string("completed"));
+    // Table IV nests: driven over >= detected >= picked, total = navigation x detection x pickup.
+    const auto& f = row->figures;
+    QVERIFY(f.items >= f.drivenOver && f.drivenOver >= f.detected && f.detected >= f.pickedOfDetected);
+    QCOMPARE(*f.total, double(f.pickedOfDetected) / f.items);
+    QVERIFY(std::abs(*f.total - *f.navigation * *f.detection * *f.pickup) < 1e-9);
+    // Commands have their acks and latency.
+    for (const auto& c : store.commands(trial_)) {
+        QVERIFY(c.result && c.result->acked);
+        QCOMPARE(c.result->result, 0);
+        QVERIFY(c.result->latency_s > 0 && c.result->latency_s < 5);
+    }
+}
+
+void TestRecordsExport::listAndShowKeepTheContract()
+{
+    auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--db"), db_, QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonArray trials = lastJson(r.out).value(QLatin1String("trials")).toArray();
+    QCOMPARE(trials.size(), 1);
+    const QJsonObject t = trials[0].toObject();
+    QCOMPARE(keys(t), (std::set<QString>{"id", "field", "robot", "started_utc", "ended_utc", "outcome", "navigation",
+                                         "detection", "pickup", "total", "duration_s"}));
+    QCOMPARE(t.value(QLatin1String("outcome")).toString(), QStringLiteral("completed"));
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--db"), db_,
+                          QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject c = lastJson(r.out).value(QLatin1String("counts")).toObject();
+    QCOMPARE(keys(c), (std::set<QString>{"frames", "poses", "classifications", "detections", "commands", "events"}));
+    QCOMPARE(c.value(QLatin1String("frames")).toInteger(), counts_.frames);
+    QCOMPARE(c.value(QLatin1String("poses")).toInteger(), counts_.poses);
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("note"), QString::number(trial_), QStringLiteral("windy, dew"),
+                          QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 0);
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--db"), db_,
+                          QStringLiteral("--json")});
+    QCOMPARE(lastJson(r.out).value(QLatin1String("notes")).toString(), QStringLiteral("windy, dew"));
+}
+
+void TestRecordsExport::tlogExportParsesInNodeMavlink()
+{
+    const QString out = dir_.filePath(QStringLiteral("trial.tlog"));
+    const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                     QStringLiteral("--format"), QStringLiteral("tlog"), QStringLiteral("--out"), out,
+                                     QStringLiteral("--db"), db_});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject check = node(QStringLiteral("tlog_check.js"), out);
+    QCOMPARE(check.value(QLatin1String("crc_errors")).toInteger(), 0);
+    QCOMPARE(check.value(QLatin1String("records")).toInteger(), counts_.frames);
+    QCOMPARE(check.value(QLatin1String("valid")).toInteger(), counts_.frames);
+    QVERIFY(check.value(QLatin1String("monotonic")).toBool());
+    QVERIFY(!check.value(QLatin1String("truncated")).toBool());
+    // Both directions: the station's COMMAND_LONGs (76) and the robot's acks (77) are in it.
+    const QJsonObject byId = check.value(QLatin1String("by_id")).toObject();
+    QVERIFY(byId.value(QLatin1String("76")).toInt() >= 2);
+    QVERIFY(byId.value(QLatin1String("77")).toInt() >= 2);
+    QVERIFY(byId.value(QLatin1String("52000")).toInt() > 100); // the dialect's classifications
+}
+
+void TestRecordsExport::mcapExportReadsBackWithMcapCore()
+{
+    const QString out = dir_.filePath(QStringLiteral("trial.mcap"));
+    const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                     QStringLiteral("--format"), QStringLiteral("mcap"), QStringLiteral("--out"), out,
+                                     QStringLiteral("--db"), db_});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject m = node(QStringLiteral("mcap_counts.js"), out);
+    QVERIFY(m.value(QLatin1String("footer")).toBool());
+    QCOMPARE(m.value(QLatin1String("bad_json")).toInt(), 0);
+    const QJsonObject messages = m.value(QLatin1String("messages")).toObject();
+    QCOMPARE(messages.value(QLatin1String("/pose")).toInteger(), counts_.poses);
+    QCOMPARE(messages.value(QLatin1String("/classification")).toInteger(), counts_.classifications);
+    QCOMPARE(messages.value(QLatin1String("/detection")).toInteger(), counts_.detections);
+    QCOMPARE(messages.value(QLatin1String("/event")).toInteger(), counts_.events);
+    QCOMPARE(m.value(QLatin1String("statistics")).toObject(), messages);
+    QCOMPARE(m.value(QLatin1String("channels")).toObject().value(QLatin1String("/pose")).toObject().value(QLatin1String("encoding")).toString(),
+             QStringLiteral("json"));
+}
+
+void TestRecordsExport::csvHasOneFilePerTableTimeFirst()
+{
+    const QString out = dir_.filePath(QStringLiteral("csv"));
+    const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                     QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("--out"), out,
+                                     QStringLiteral("--db"), db_, QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    for (const char* table : {"poses", "classifications", "detections", "commands", "events", "link_stats", "ground_truth"}) {
+        QFile f(QDir(out).filePath(QString::fromLatin1(table) + QStringLiteral(".csv")));
+        QVERIFY2(f.open(QIODevice::ReadOnly), table);
+        const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+        QVERIFY2(lines.first().startsWith("t_s,"), table);
+        if (QByteArray(table) == "poses")
+            QCOMPARE(lines.size() - 1, qsizetype(counts_.poses));
+    }
+}
+
+void TestRecordsExport::importedTlogExportsItsTrack()
+{
+    const QString tlog = dir_.filePath(QStringLiteral("trial.tlog"));
+    QVERIFY(QFile::exists(tlog));
+    const QString db2 = dir_.filePath(QStringLiteral("imported.db"));
+    auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("import"), tlog, QStringLiteral("--db"), db2,
+                               QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject o = lastJson(r.out);
+    QCOMPARE(keys(o), (std::set<QString>{"trial_id", "frames", "poses"}));
+    QCOMPARE(o.value(QLatin1String("frames")).toInteger(), counts_.frames);
+    QCOMPARE(o.value(QLatin1String("poses")).toInteger(), counts_.poses);
+    const QString geo = dir_.filePath(QStringLiteral("imported.geojson"));
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(o.value(QLatin1String("trial_id")).toInteger()),
+                          QStringLiteral("--format"), QStringLiteral("geojson"), QStringLiteral("--out"), geo,
+                          QStringLiteral("--db"), db2});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QFile f(geo);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonArray features = QJsonDocument::fromJson(f.readAll()).object().value(QLatin1String("features")).toArray();
+    QVERIFY(!features.isEmpty());
+    const QJsonObject track = features[0].toObject().value(QLatin1String("geometry")).toObject();
+    QCOMPARE(track.value(QLatin1String("type")).toString(), QStringLiteral("LineString"));
+    QCOMPARE(track.value(QLatin1String("coordinates")).toArray().size(), qsizetype(counts_.poses));
+    const QJsonArray first = track.value(QLatin1String("coordinates")).toArray()[0].toArray();
+    QVERIFY(std::abs(first[1].toDouble()) > 1 && std::abs(first[1].toDouble()) <= 90); // [lon, lat] degrees
+    int detections = 0;
+    for (const auto& feature : features)
+        detections += feature.toObject().value(QLatin1String("properties")).toObject().value(QLatin1String("kind")).toString()
+                      == QLatin1String("detection");
+    QCOMPARE(detections, int(counts_.detections));
+    // The import's trial has the robot's state changes and status texts as events.
+    records::SqliteTrialStore store(db2.toStdString(), {true});
+    const auto events = store.events(o.value(QLatin1String("trial_id")).toInteger(), std::numeric_limits<std::int64_t>::min(),
+                                     std::numeric_limits<std::int64_t>::max());
+    int states = 0, status = 0;
+    for (const auto& e : events) {
+        states += e.kind == "state";
+        status += e.kind == "status";
+    }
+    QVERIFY(states >= 3);
+    QVERIFY(status >= 1);
+}
+
+void TestRecordsExport::badInputIsRefused()
+{
+    auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QStringLiteral("999"), QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("no trial 999"), r.err.constData());
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_), QStringLiteral("--format"),
+                          QStringLiteral("kml"), QStringLiteral("--out"), dir_.filePath(QStringLiteral("x")), QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--format: 'kml'"), r.err.constData());
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--db"), dir_.filePath(QStringLiteral("none.db"))});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("none.db") && r.err.contains("no such file"), r.err.constData());
+    QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("none.db"))));
+    const QString junk = dir_.filePath(QStringLiteral("junk.tlog"));
+    QFile f(junk);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QByteArray(500, 'x'));
+    f.close();
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("import"), junk, QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("junk.tlog") && r.err.contains("no MAVLink frame"), r.err.constData());
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("delete"), QString::number(trial_), QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 0);
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("delete"), QString::number(trial_), QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 1);
+}
+
+QTEST_GUILESS_MAIN(TestRecordsExport)
+#include "test_records_export.moc"

@@ -1,0 +1,370 @@
+// Supervising a robot live, against the real `parkbot-onboard --sim` child process on loopback
+// UDP: the connection widget opens the link, the command panel uploads (the status panel shows
+// the digests agree and the readiness line says Ready), arm and start go through hold-to-confirm
+// buttons pressed and held with QTest, poses move, frame verdicts and thumbnails arrive, pause and
+// resume, the e-stop (the application-wide F1) is acknowledged and the simulation truth shows the
+// wheels at zero, manual drive with the arrow keys moves the wheels and stops them on release and
+// on focus loss, and a robot killed with SIGKILL shows Link lost within 3.5 s. Also: the readiness
+// reasons, a hold released too early sends nothing, and the one-call demo records its trial.
+#include "parkbot/comms/station/demo_controller.hpp"
+#include "parkbot/comms/station/live_station.hpp"
+#include "parkbot/comms/station/onboard_process.hpp"
+#include "parkbot/comms/link/udp_transport.hpp"
+#include "parkbot/comms/vehicle/manual_control.hpp"
+#include "parkbot/autonomy/autonomy.hpp"
+#include "parkbot/field/field_io.hpp"
+#include "parkbot/mission/mission_state_machine.hpp"
+#include "parkbot/records/database.hpp"
+#include "parkbot/ui/live/command_panel.hpp"
+#include "parkbot/ui/live/connection_widget.hpp"
+#include "parkbot/ui/live/hold_button.hpp"
+#include "parkbot/ui/live/manual_drive_controller.hpp"
+#include "parkbot/ui/live/readiness_bar.hpp"
+#include "parkbot/ui/live/status_panel.hpp"
+#include "parkbot/ui/live/trial_recording.hpp"
+#include "test_data.hpp"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QShortcut>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVBoxLayout>
+
+#include <sqlite3.h>
+
+#include <csignal>
+#include <cmath>
+
+using namespace parkbot;
+using namespace parkbot::comms::station;
+using parkbot::ui::live::CommandPanel;
+using parkbot::ui::live::HoldButton;
+using MS = parkbot::mission::MissionState;
+
+namespace {
+
+struct Truth {
+    double x = 0, y = 0, speed = 0, yawRate = 0;
+    int state = -1;
+    qint64 monotonic_us = 0;
+    int samples = 0;
+};
+
+/// Presses a hold-to-confirm button and keeps it down for hold_ms.
+void holdButton(QPushButton* b, int hold_ms)
+{
+    QTest::mousePress(b, Qt::LeftButton);
+    QTest::qWait(hold_ms);
+    QTest::mouseRelease(b, Qt::LeftButton);
+}
+
+bool acknowledged(const CommandPanel& p, const QString& key) { return p.outcomeText(key).startsWith(QStringLiteral("\u2714")); }
+
+} // namespace
+
+class TestStationLive : public QObject {
+    Q_OBJECT
+private slots:
+    void readinessReasons();
+    void connectionRemembersUrlsAndRefusesBadOnes();
+    void supervisesTheRealRobot();
+    void demoRunsAndRecordsItsTrial();
+};
+
+void TestStationLive::readinessReasons()
+{
+    ReadinessInputs in;
+    QCOMPARE(evaluateReadiness(in).state, ReadinessState::NotConnected);
+    in.linkOpen = in.robotKnown = true;
+    in.robot.linkAlive = true;
+    in.robot.missionState = int(MS::EStopped);
+    in.robot.fixType = 5;
+    in.robot.battery_pct = 12;
+    in.fieldLoaded = true;
+    in.fieldUploaded = true;
+    const ReadinessReport r = evaluateReadiness(in);
+    QCOMPARE(r.state, ReadinessState::NotReady);
+    const QString all = r.reasons.join(QLatin1Char('|'));
+    QVERIFY2(all.contains(QStringLiteral("e-stop latched")) && all.contains(QStringLiteral("RTK float")) &&
+                 all.contains(QStringLiteral("plan digests differ")) && all.contains(QStringLiteral("battery low (12 %)")),
+             qPrintable(all));
+    in.robot.missionState = int(MS::Idle);
+    in.robot.fixType = 6;
+    in.robot.battery_pct = 80;
+    in.digestsAgree = true;
+    QCOMPARE(evaluateReadiness(in).state, ReadinessState::Ready);
+    in.robot.linkAlive = false;
+    QCOMPARE(evaluateReadiness(in).state, ReadinessState::LinkLost);
+
+    // The bar says it in words and a symbol, not only in colour.
+    ui::live::ReadinessBar bar;
+    bar.setReadiness(int(r.state), readinessName(r.state), r.reasons);
+    QVERIFY(bar.stateText().contains(QStringLiteral("NOT READY")));
+    QVERIFY(bar.reasonsText().contains(QStringLiteral("e-stop latched")));
+}
+
+void TestStationLive::connectionRemembersUrlsAndRefusesBadOnes()
+{
+    QTemporaryDir dir;
+    const QString ini = dir.filePath(QStringLiteral("station.ini"));
+    const quint16 a = comms::link::UdpTransport::freeLoopbackPort();
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        ConnectionManager manager(&settings);
+        QSignalSpy problems(&manager, &ConnectionManager::problem);
+        QVERIFY(!manager.connectTo(QStringLiteral("udp://:notaport")));
+        QCOMPARE(problems.count(), 1);
+        QVERIFY2(problems.first().at(0).toString().contains(QStringLiteral("udp://:notaport")), qPrintable(problems.first().at(0).toString()));
+        QVERIFY(!manager.isOpen());
+        QVERIFY(manager.recentUrls().isEmpty()); // a bad URL is not remembered
+        // A valid URL: accepted (a missing device is reported later by the link, as problem()).
+        QVERIFY(manager.connectTo(QStringLiteral("serial:///dev/ttyUSB0?baud=57600")));
+        QVERIFY(manager.connectTo(QStringLiteral("udp://:%1").arg(a)));
+        QCOMPARE(manager.url(), QStringLiteral("udp://:%1").arg(a));
+        QCOMPARE(manager.robots(), QList<int>{});
+        QCOMPARE(manager.recentUrls(), (QStringList{QStringLiteral("udp://:%1").arg(a), QStringLiteral("serial:///dev/ttyUSB0?baud=57600")}));
+        manager.disconnectLink();
+        QVERIFY(!manager.isOpen());
+    }
+    QSettings settings(ini, QSettings::IniFormat);
+    ConnectionManager again(&settings);
+    QCOMPARE(again.recentUrls().value(0), QStringLiteral("udp://:%1").arg(a));
+    ui::live::ConnectionWidget widget(again);
+    QCOMPARE(widget.urlBox()->count(), 2); // the recent URLs offered
+}
+
+void TestStationLive::supervisesTheRealRobot()
+{
+    const QString fieldPath = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    const auto loaded = loadFieldFile(fieldPath.toStdString());
+    QVERIFY(loaded.ok());
+
+    LiveStation station;
+    QVERIFY(station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
+
+    // The widgets, wired as the main window wires them.
+    QWidget window;
+    auto* column = new QVBoxLayout(&window);
+    auto* connection = new ui::live::ConnectionWidget(station.connection());
+    auto* readiness = new ui::live::ReadinessBar;
+    auto* status = new ui::live::StatusPanel;
+    auto* commands = new CommandPanel;
+    auto* driveArea = new QLabel(QStringLiteral("manual drive"));
+    driveArea->setFocusPolicy(Qt::StrongFocus);
+    column->addWidget(readiness);
+    column->addWidget(connection);
+    column->addWidget(status);
+    column->addWidget(commands);
+    column->addWidget(driveArea);
+    commands->attach(&station.run());
+    ui::live::ManualDriveController drive(driveArea);
+    QObject::connect(&station.readiness(), &Readiness::changed, readiness, &ui::live::ReadinessBar::setReadiness);
+    status->setStationDigest(station.run().stationDigest());
+    Truth truth;
+    QObject::connect(&station, &LiveStation::monitorChanged, &window, [&](RobotMonitor* m) {
+        if (!m)
+            return;
+        QObject::connect(m, &RobotMonitor::snapshotChanged, status, &ui::live::StatusPanel::setSnapshot);
+        QObject::connect(m, &RobotMonitor::snapshotChanged, commands,
+                         [commands](const RobotSnapshot& s) { commands->setMissionState(s.missionState); });
+        QObject::connect(m, &RobotMonitor::simTruth, &window,
+                         [&truth](double x, double y, double v, double w, int state, qint64 mono, bool live) {
+                             if (!live)
+                                 return;
+                             truth = {x, y, v, w, state, mono, truth.samples + 1};
+                         });
+    });
+    QObject::connect(&station.connection(), &ConnectionManager::activeVehicleChanged, &window,
+                     [&](comms::vehicle::VehicleSession* v) { drive.setVehicle(station.connection().link(), v ? v->sysid() : 0); });
+    window.resize(700, 1100);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+    // Connect through the widget, then start the robot sending to that port.
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
+    connection->urlBox()->setEditText(QStringLiteral("udp://:%1").arg(port));
+    QTest::mouseClick(connection->connectButton(), Qt::LeftButton);
+    QVERIFY(station.connection().isOpen());
+    QCOMPARE(station.connection().recentUrls().value(0), QStringLiteral("udp://:%1").arg(port));
+    QCOMPARE(readiness->stateText(), QStringLiteral("\u25CB NOT CONNECTED"));
+
+    OnboardSimOptions sim;
+    sim.fieldPath = fieldPath;
+    sim.speedUp = 25;
+    sim.exitWhenDone = false;
+    sim.executable = test::binary(QStringLiteral("parkbot-onboard"));
+    sim.extraArguments << QStringLiteral("--truth-rate") << QStringLiteral("10");
+    OnboardProcess robot(sim);
+    robot.start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(station.connection().activeVehicle() != nullptr, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(connection->robotList()->count(), 1, 2000);
+    QVERIFY(connection->robotList()->item(0)->text().contains(QStringLiteral("Robot 1")));
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->reasonsText().contains(QStringLiteral("field not uploaded")), 5000);
+
+    // Upload: parameters, fence, digest check; the status panel shows the agreement.
+    QTest::mouseClick(commands->button(QStringLiteral("upload")), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(acknowledged(*commands, QStringLiteral("upload")), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(status->valueText(QStringLiteral("digest")).contains(QStringLiteral("digests agree")), 5000);
+    QVERIFY(status->valueText(QStringLiteral("digest")).contains(station.run().stationDigest()));
+    QTRY_COMPARE_WITH_TIMEOUT(readiness->stateText(), QStringLiteral("\u2714 READY"), 15000); // RTK fixed, field up
+    QVERIFY2(status->valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), qPrintable(status->valueText("fix")));
+
+    // A hold released after 0.3 s sends nothing.
+    auto* arm = qobject_cast<HoldButton*>(commands->button(QStringLiteral("arm")));
+    QVERIFY(arm);
+    QSignalSpy cancelled(arm, &HoldButton::cancelled);
+    holdButton(arm, 300);
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(commands->outcomeText(QStringLiteral("arm")), QStringLiteral("\u2014"));
+
+    // Arm and start, each held for 1.2 s.
+    holdButton(arm, 1200);
+    QTRY_VERIFY_WITH_TIMEOUT(acknowledged(*commands, QStringLiteral("arm")), 5000);
+    QVERIFY2(commands->outcomeText(QStringLiteral("arm")).contains(QStringLiteral(" ms")), qPrintable(commands->outcomeText("arm")));
+    QSignalSpy poses(station.monitor(), &RobotMonitor::pose);
+    QSignalSpy verdicts(station.monitor(), &RobotMonitor::frameVerdict);
+    QSignalSpy thumbnails(station.monitor(), &RobotMonitor::thumbnail);
+    QSignalSpy detections(station.monitor(), &RobotMonitor::detection);
+    holdButton(commands->button(QStringLiteral("start")), 1200);
+    QTRY_VERIFY_WITH_TIMEOUT(acknowledged(*commands, QStringLiteral("start")), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("RUNNING")), 5000);
+
+    // Poses move; verdicts and a detection's thumbnail arrive.
+    QTRY_VERIFY_WITH_TIMEOUT(poses.count() >= 2, 5000);
+    const double lat0 = poses.first().at(0).toDouble(), lon0 = poses.first().at(1).toDouble();
+    const auto movedFromStart = [&] {
+        const auto& p = poses.last();
+        const double dn = (p.at(0).toDouble() - lat0) * 111320.0;
+        const double de = (p.at(1).toDouble() - lon0) * 111320.0 * std::cos(lat0 * M_PI / 180.0);
+        return std::hypot(dn, de);
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(movedFromStart() > 0.5, 15000);
+    QTRY_VERIFY_WITH_TIMEOUT(verdicts.count() > 20, 10000);
+    const double p0 = verdicts.first().at(2).toDouble();
+    QVERIFY(p0 >= 0.0 && p0 <= 1.0);
+    QTRY_VERIFY_WITH_TIMEOUT(thumbnails.count() >= 1, 60000);
+    QVERIFY(detections.count() >= 1);
+    QCOMPARE(thumbnails.first().at(0).toInt(), detections.first().at(0).toInt()); // the detection's own image
+    const QByteArray jpeg = thumbnails.first().at(1).toByteArray();
+    QVERIFY(jpeg.startsWith("\xFF\xD8")); // a JPEG
+    QVERIFY(QImage::fromData(jpeg, "JPG").width() > 0);
+    QVERIFY(status->valueText(QStringLiteral("bandwidth")).contains(QStringLiteral("of 5.0 KB/s")));
+
+    // Pause (a plain click) and resume (held); not while a pickup is under way (the robot refuses).
+    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Running), 30000);
+    QTest::mouseClick(commands->button(QStringLiteral("pause")), Qt::LeftButton);
+    QTRY_VERIFY2_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("PAUSED")),
+                              qPrintable(commands->outcomeText(QStringLiteral("pause"))), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Paused) && truth.speed == 0.0, 3000);
+    holdButton(commands->button(QStringLiteral("resume")), 1200);
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("RUNNING")), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.speed != 0.0 || truth.yawRate != 0.0, 5000);
+
+    // E-stop from the application-wide shortcut (F1) while another widget has the focus.
+    QVERIFY(commands->estopButton()->isEnabled() && commands->estopButton()->isVisible());
+    window.activateWindow();
+    const bool active = QTest::qWaitForWindowActive(&window);
+    if (active) {
+        driveArea->setFocus();
+        QTest::keyClick(driveArea, Qt::Key_F1);
+    } else { // a platform that never activates windows: the button itself
+        QTest::mousePress(commands->estopButton(), Qt::LeftButton);
+        QTest::mouseRelease(commands->estopButton(), Qt::LeftButton);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(acknowledged(*commands, QStringLiteral("estop")), 3000);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::EStopped), 3000);
+    QCOMPARE(truth.speed, 0.0); // the wheels at zero, from the simulation truth
+    QCOMPARE(truth.yawRate, 0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(commands->estopLatchedShown(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->reasonsText().contains(QStringLiteral("e-stop latched")), 2000);
+    qInfo("e-stop by %s: %s", active ? "F1" : "button", qPrintable(commands->outcomeText(QStringLiteral("estop"))));
+
+    // Clear the e-stop, arm, and drive by hand: the wheels move while Up is held, stop on release
+    // and on focus loss.
+    holdButton(commands->button(QStringLiteral("reset-estop")), 1200);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Idle), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!commands->estopLatchedShown(), 2000);
+    holdButton(arm, 1200);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Armed), 5000);
+    drive.setEnabled(true);
+    driveArea->setFocus();
+    QTest::keyPress(driveArea, Qt::Key_Up);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.speed > 0.0, 3000);
+    QTest::qWait(500); // held: the 10 Hz stream keeps the robot's deadman satisfied
+    QVERIFY(truth.speed > 0.0);
+    QVERIFY(drive.sender()->framesSent() >= 5);
+    QTest::keyRelease(driveArea, Qt::Key_Up);
+    QElapsedTimer released;
+    released.start();
+    QTRY_VERIFY_WITH_TIMEOUT(truth.speed == 0.0, 2000);
+    qInfo("manual drive: wheels at zero %lld ms after the key was released", released.elapsed());
+    QTest::keyPress(driveArea, Qt::Key_Left);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.yawRate > 0.0, 3000); // left: counter-clockwise
+    QFocusEvent focusOut(QEvent::FocusOut, Qt::ActiveWindowFocusReason);
+    QCoreApplication::sendEvent(driveArea, &focusOut);
+    QCOMPARE(drive.turnRight(), 0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(truth.yawRate == 0.0, 2000);
+
+    // The robot process dies: Link lost within 3.5 s.
+    QElapsedTimer sinceKill;
+    QVERIFY(robot.processId() > 0);
+    ::kill(static_cast<pid_t>(robot.processId()), SIGKILL);
+    sinceKill.start();
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("LINK LOST")), 5000);
+    const qint64 lost_ms = sinceKill.elapsed();
+    qInfo("link lost shown %lld ms after SIGKILL", lost_ms);
+    QVERIFY2(lost_ms <= 3500, qPrintable(QString::number(lost_ms)));
+}
+
+void TestStationLive::demoRunsAndRecordsItsTrial()
+{
+    QTemporaryDir dir;
+    const QString dbPath = dir.filePath(QStringLiteral("station.db"));
+    records::Database db(dbPath.toStdString());
+    LiveStation station;
+    station.run().setRecordHooks(ui::live::recordTrialsIn(db, QStringLiteral("test")));
+    DemoOptions options;
+    options.fieldPath = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    options.onboardExecutable = test::binary(QStringLiteral("parkbot-onboard"));
+    DemoController demo(station.connection(), station.run(), options);
+    QSignalSpy running(&demo, &DemoController::running);
+    QSignalSpy failed(&demo, &DemoController::failed);
+    QSignalSpy started(&station.run(), &RunController::trialStarted);
+    QSignalSpy ended(&station.run(), &RunController::trialEnded);
+    demo.start();
+    QTRY_VERIFY_WITH_TIMEOUT(!running.isEmpty() || !failed.isEmpty(), 40000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().at(0).toString()));
+    // A speed-up that ends the paper field in about two minutes.
+    qInfo("demo speed-up %.0f for a %.0f m path", demo.speedUp(), station.run().stationPlan()->report.length_m);
+    QVERIFY(demo.speedUp() >= 5 && demo.speedUp() <= 30);
+    QCOMPARE(started.count(), 1);
+    const qint64 trial = started.first().at(0).toLongLong();
+    QVERIFY(trial > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(station.readiness().report().state == ReadinessState::Running, 5000);
+    // The operator takes over: e-stop ends the trial, recorded as e-stopped.
+    station.run().estop();
+    QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 5000);
+    QCOMPARE(ended.first().at(1).toString(), QStringLiteral("e-stopped"));
+    sqlite3* raw = nullptr;
+    QCOMPARE(sqlite3_open_v2(dbPath.toUtf8().constData(), &raw, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+    sqlite3_stmt* st = nullptr;
+    QCOMPARE(sqlite3_prepare_v2(raw, "SELECT ended_utc, outcome FROM trials WHERE id = ?", -1, &st, nullptr), SQLITE_OK);
+    sqlite3_bind_int64(st, 1, trial);
+    QCOMPARE(sqlite3_step(st), SQLITE_ROW);
+    QVERIFY(sqlite3_column_type(st, 0) != SQLITE_NULL);
+    QCOMPARE(QString::fromUtf8(reinterpret_cast<const char*>(sqlite3_column_text(st, 1))), QStringLiteral("e-stopped"));
+    sqlite3_finalize(st);
+    sqlite3_close(raw);
+    demo.stop();
+}
+
+QTEST_MAIN(TestStationLive)
+#include "test_station_live.moc"

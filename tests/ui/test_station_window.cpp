@@ -1,0 +1,197 @@
+// The whole station window as parkbot-station builds it (app/station Station): a field file
+// opened from the command line, by the File menu or dropped on the window is checked and
+// planned with the same library as `parkbot plan`; settings persist; German is loaded.
+#include "station.hpp"
+
+#include "parkbot/ui/main_window.hpp"
+#include "parkbot/ui/map/layer_list_widget.hpp"
+#include "parkbot/ui/map/map_layer.hpp"
+#include "parkbot/ui/map/map_view.hpp"
+#include "parkbot/ui/planning/planning_panel.hpp"
+#include "parkbot/ui/tools/field_editor_controller.hpp"
+#include "process_run.hpp"
+#include "test_data.hpp"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTranslator>
+
+using namespace parkbot;
+
+class TestStationWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void fieldFromCommandLineIsPlannedLikeTheCli();
+    void droppedFieldOpens();
+    void badFieldFileGivesAVisibleMessage();
+    void settingsPersistRecentFilesUnitsAndLayers();
+    void germanInterface();
+    void stationHelpListsTheOptions();
+
+private:
+    QTemporaryDir dir_;
+    station::StationOptions options() const
+    {
+        station::StationOptions o;
+        o.databasePath = dir_.filePath(QStringLiteral("records.sqlite"));
+        return o;
+    }
+};
+
+void TestStationWindow::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true); // settings and data in a test folder
+    QCoreApplication::setOrganizationName(QStringLiteral("ParkbotTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_station_window"));
+    QVERIFY(dir_.isValid());
+}
+
+void TestStationWindow::init()
+{
+    QSettings().clear();
+}
+
+void TestStationWindow::fieldFromCommandLineIsPlannedLikeTheCli()
+{
+    const QString field = test::sharedData(QStringLiteral("fields/demo-park.geojson"));
+    station::StationOptions o = options();
+    o.fieldPath = field;
+    station::Station s(o);
+    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QVERIFY(planned.wait(60000));
+    const QString digest = s.planning()->digest();
+    QVERIFY(!digest.isEmpty());
+
+    const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), field, QStringLiteral("--json")}, 120000);
+    QCOMPARE(cli.exitCode, 0);
+    const QJsonObject json = QJsonDocument::fromJson(cli.out).object();
+    QCOMPARE(digest, json.value(QStringLiteral("digest")).toString());
+
+    // The plan's layers are on the map and listed.
+    ui::map::MapView* map = s.window()->mapView();
+    for (const char* id : {"field", "path", "grid"})
+        QVERIFY2(map->layer(QString::fromLatin1(id)), id);
+    auto* list = s.window()->findChild<ui::map::LayerListWidget*>(QStringLiteral("layerList"));
+    QVERIFY(list);
+    QCOMPARE(list->count(), map->layers().size());
+    // The field fills the view (fit on open).
+    const QRectF fieldRect = s.editor()->fieldSceneRect();
+    QVERIFY(map->mapToScene(map->viewport()->rect()).boundingRect().contains(fieldRect));
+}
+
+void TestStationWindow::droppedFieldOpens()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
+    const QString field = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(field)});
+    QDragEnterEvent enter(QPoint(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(s.window(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(s.window(), &drop);
+    QVERIFY(planned.wait(30000));
+    QVERIFY(s.editor()->validField().has_value());
+    QCOMPARE(QString::fromStdString(s.editor()->validField()->name()).isEmpty(), false);
+    QCOMPARE(s.window()->recentFiles().value(0), QFileInfo(field).absoluteFilePath());
+
+    // Something that is not a field is refused at the door.
+    QMimeData text;
+    text.setUrls({QUrl::fromLocalFile(dir_.filePath(QStringLiteral("notes.txt")))});
+    QDragEnterEvent refuse(QPoint(300, 300), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refuse.setAccepted(false);
+    QCoreApplication::sendEvent(s.window(), &refuse);
+    QVERIFY(!refuse.isAccepted());
+}
+
+void TestStationWindow::badFieldFileGivesAVisibleMessage()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QSignalSpy events(&s, &station::Station::stationEvent);
+    const QString bad = dir_.filePath(QStringLiteral("broken.geojson"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"type\": \"FeatureCollection\", \"features\": [");
+    f.close();
+    QVERIFY(!s.openField(bad));
+    QVERIFY(!events.isEmpty());
+    const QString text = events.last().at(1).toString();
+    QVERIFY2(text.contains(QStringLiteral("broken.geojson")), qPrintable(text));
+    QVERIFY(!s.planning()->canPlan());
+}
+
+void TestStationWindow::settingsPersistRecentFilesUnitsAndLayers()
+{
+    const QString field = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    {
+        station::Station s(options());
+        QVERIFY(s.start());
+        QVERIFY(s.openField(field));
+        auto* dms = s.window()->findChild<QAction*>(QStringLiteral("actionUnitsDms"));
+        QVERIFY(dms);
+        dms->trigger();
+        QCOMPARE(s.window()->units().coordinates, ui::CoordinateFormat::DegreesMinutesSeconds);
+        s.window()->mapView()->layer(QStringLiteral("grid"))->setVisible(false);
+        s.window()->close(); // saves the layout
+    }
+    station::Station again(options());
+    QVERIFY(again.start());
+    QCOMPARE(again.window()->recentFiles().value(0), QFileInfo(field).absoluteFilePath());
+    QCOMPARE(again.window()->units().coordinates, ui::CoordinateFormat::DegreesMinutesSeconds);
+    QVERIFY(!again.window()->mapView()->layer(QStringLiteral("grid"))->isVisible());
+}
+
+void TestStationWindow::germanInterface()
+{
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral(":/i18n/parkbot_de.qm")));
+    QCoreApplication::installTranslator(&german);
+    {
+        station::Station s(options());
+        QVERIFY(s.start());
+        QStringList menus;
+        for (QAction* a : s.window()->menuBar()->actions())
+            menus << a->text();
+        QVERIFY2(menus.contains(QStringLiteral("&Datei")), qPrintable(menus.join(QLatin1Char(','))));
+        QVERIFY(menus.contains(QStringLiteral("&Bearbeiten")));
+        QVERIFY(menus.contains(QStringLiteral("&Ansicht")));
+        QVERIFY(menus.contains(QStringLiteral("&Hilfe")));
+        QStringList docks;
+        for (QDockWidget* d : s.window()->findChildren<QDockWidget*>())
+            docks << d->windowTitle();
+        QVERIFY2(docks.contains(QStringLiteral("Planung")), qPrintable(docks.join(QLatin1Char(','))));
+        QVERIFY(docks.contains(QStringLiteral("Ebenen")));
+    }
+    QCoreApplication::removeTranslator(&german);
+}
+
+void TestStationWindow::stationHelpListsTheOptions()
+{
+    const test::ProcessResult r = test::runProcess(test::binary(QStringLiteral("parkbot-station")), {QStringLiteral("--help")});
+    QCOMPARE(r.exitCode, 0);
+    for (const char* o : {"--db", "--link", "--background", "--demo", "--field", "--speed-up", "--signing-key", "FIELD"})
+        QVERIFY2(r.out.contains(o), o);
+    const test::ProcessResult bad = test::runProcess(test::binary(QStringLiteral("parkbot-station")), {QStringLiteral("--speed-up"), QStringLiteral("5")});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY(bad.err.contains("--demo"));
+}
+
+QTEST_MAIN(TestStationWindow)
+#include "test_station_window.moc"

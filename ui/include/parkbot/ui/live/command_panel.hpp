@@ -1,0 +1,70 @@
+#pragma once
+// The operator's commands with their outcomes. Commands that move the robot (arm, start, resume,
+// rake cycle, brush, clear e-stop) are HoldButtons: press and hold 1 s. E-STOP never asks: it is
+// always visible and enabled, acts on press, and F1 triggers it from anywhere in the application
+// (Qt::ApplicationShortcut; F1 because no text field or button takes it, unlike Space). A latched
+// e-stop is shown in words until it is cleared. Each command's line says pending (with retries),
+// acknowledged (with latency) or failed (with the reason).
+
+#include <QFrame>
+#include <QMap>
+
+class QGridLayout;
+class QLabel;
+class QPushButton;
+class QShortcut;
+
+namespace parkbot::comms::station {
+class RunController;
+}
+
+namespace parkbot::ui::live {
+
+class HoldButton;
+
+class CommandPanel : public QFrame {
+    Q_OBJECT
+public:
+    explicit CommandPanel(QWidget* parent = nullptr);
+    /// Connects the buttons to run's slots and run's outcomes to this panel.
+    void attach(comms::station::RunController* run);
+
+    QPushButton* estopButton() const { return estop_; }
+    /// The button of a command key ("upload", "arm", "start", "pause", "resume", "abort",
+    /// "reset-estop", "rake", "brush"); nullptr for an unknown key.
+    QPushButton* button(const QString& key) const { return buttons_.value(key); }
+    /// The outcome line of a command key (also "estop").
+    QString outcomeText(const QString& key) const;
+    bool estopLatchedShown() const;
+    QShortcut* estopShortcut() const { return shortcut_; }
+
+public slots:
+    /// RunController::commandChanged
+    void showCommand(const QString& key, int state, int attempts, double latency_ms, const QString& detail);
+    /// HEARTBEAT custom_mode (mission::MissionState as int; -1 unknown): shows a latched e-stop.
+    void setMissionState(int state);
+
+signals:
+    void uploadRequested();
+    void armRequested();
+    void startRequested();
+    void pauseRequested();
+    void resumeRequested();
+    void abortRequested();
+    void estopRequested();
+    void resetEStopRequested();
+    void rakeRequested();
+    void brushRequested(bool on);
+
+private:
+    QPushButton* addCommand(const QString& key, QPushButton* b, const QString& tip, int row, int column);
+    QGridLayout* grid_ = nullptr;
+    QPushButton* estop_ = nullptr;
+    QLabel* latched_ = nullptr;
+    QShortcut* shortcut_ = nullptr;
+    QMap<QString, QPushButton*> buttons_;
+    QMap<QString, QLabel*> outcomes_;
+    bool brushOn_ = false;
+};
+
+} // namespace parkbot::ui::live

@@ -1,0 +1,28 @@
+#pragma once
+// The line that is always visible: whether the robot may start, and why not. Large bold text on
+// an opaque background; the state is in words and a symbol, the colour only repeats it.
+
+#include <QFrame>
+#include <QStringList>
+
+class QLabel;
+
+namespace parkbot::ui::live {
+
+class ReadinessBar : public QFrame {
+    Q_OBJECT
+public:
+    explicit ReadinessBar(QWidget* parent = nullptr);
+    QString stateText() const;
+    QString reasonsText() const;
+
+public slots:
+    /// state: comms::station::ReadinessState as int (Readiness::changed).
+    void setReadiness(int state, const QString& text, const QStringList& reasons);
+
+private:
+    QLabel* state_;
+    QLabel* reasons_;
+};
+
+} // namespace parkbot::ui::live

@@ -1,0 +1,41 @@
+#pragma once
+// The robot's state at a glance from two metres: fix type (colour AND words: RTK FIXED green,
+// RTK FLOAT orange, DGPS yellow, none red), correction age, satellites, horizontal accuracy,
+// battery, speed, cross-track error, mission progress, link quality (loss, RSSI, round trip)
+// and bandwidth against the radio budget. Opaque, high contrast, large type.
+
+#include "parkbot/comms/station/robot_monitor.hpp"
+
+#include <QFrame>
+#include <QMap>
+
+class QLabel;
+class QProgressBar;
+
+namespace parkbot::ui::live {
+
+class StatusPanel : public QFrame {
+    Q_OBJECT
+public:
+    explicit StatusPanel(QWidget* parent = nullptr);
+    /// The text shown for a field: "fix", "correction", "satellites", "hacc", "battery", "speed",
+    /// "crosstrack", "progress", "link", "bandwidth", "digest", "mode" (for tests and tooltips).
+    QString valueText(const QString& field) const;
+    /// The fix badge's words for GPS_RAW_INT fix_type (e.g. 6 -> "RTK FIXED").
+    static QString fixName(int fixType);
+
+public slots:
+    void setSnapshot(const parkbot::comms::station::RobotSnapshot& s);
+    /// The station's plan digest, shown beside the robot's (agreement in words).
+    void setStationDigest(const QString& digest);
+
+private:
+    QLabel* addRow(const QString& key, const QString& title, const QString& tip);
+    void showDigest();
+    QMap<QString, QLabel*> values_;
+    QLabel* fix_ = nullptr;
+    QProgressBar* bandwidth_ = nullptr;
+    QString stationDigest_, robotDigest_;
+};
+
+} // namespace parkbot::ui::live

@@ -1,0 +1,156 @@
+#include "parkbot/ui/live/status_panel.hpp"
+
+#include "parkbot/mission/mission_state_machine.hpp"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QProgressBar>
+
+namespace parkbot::ui::live {
+
+namespace {
+QString orDash(bool known, const QString& text) { return known ? text : QStringLiteral("\u2014"); }
+} // namespace
+
+StatusPanel::StatusPanel(QWidget* parent)
+    : QFrame(parent)
+{
+    setObjectName(QStringLiteral("statusPanel"));
+    setAutoFillBackground(true);
+    QPalette pal = palette();
+    pal.setColor(QPalette::Window, Qt::white);
+    pal.setColor(QPalette::WindowText, Qt::black);
+    setPalette(pal);
+    setFrameShape(QFrame::Box);
+    auto* grid = new QGridLayout(this);
+    grid->setColumnStretch(1, 1);
+
+    QFont title = font();
+    title.setPointSizeF(title.pointSizeF() * 1.2);
+    QFont big = font();
+    big.setPointSizeF(big.pointSizeF() * 1.6);
+    big.setBold(true);
+
+    fix_ = new QLabel(this);
+    fix_->setFont(big);
+    fix_->setAlignment(Qt::AlignCenter);
+    fix_->setAutoFillBackground(true);
+    fix_->setMargin(6);
+    fix_->setToolTip(tr("GNSS fix: the robot drives its mission only with RTK fixed"));
+    grid->addWidget(fix_, 0, 0, 1, 2);
+    values_.insert(QStringLiteral("fix"), fix_);
+
+    const auto row = [&](const QString& key, const QString& name, const QString& tip) {
+        const int r = grid->rowCount();
+        auto* t = new QLabel(name, this);
+        t->setFont(title);
+        auto* v = new QLabel(QStringLiteral("\u2014"), this);
+        v->setFont(big);
+        v->setToolTip(tip);
+        t->setToolTip(tip);
+        grid->addWidget(t, r, 0);
+        grid->addWidget(v, r, 1);
+        values_.insert(key, v);
+    };
+    row(QStringLiteral("mode"), tr("Mission"), tr("The robot's mission state"));
+    row(QStringLiteral("correction"), tr("Correction age"), tr("Age of the RTK corrections the robot uses"));
+    row(QStringLiteral("satellites"), tr("Satellites"), tr("Satellites used in the fix"));
+    row(QStringLiteral("hacc"), tr("Accuracy"), tr("Horizontal accuracy the receiver reports (1 sigma)"));
+    row(QStringLiteral("battery"), tr("Battery"), tr("Battery charge and voltage"));
+    row(QStringLiteral("speed"), tr("Speed"), tr("Ground speed"));
+    row(QStringLiteral("crosstrack"), tr("Cross-track"), tr("Distance from the planned path"));
+    row(QStringLiteral("progress"), tr("Progress"), tr("Path legs done of all legs"));
+    row(QStringLiteral("link"), tr("Link"), tr("Frame loss, radio signal (RADIO_STATUS) and command round trip"));
+    row(QStringLiteral("digest"), tr("Plan"), tr("The robot's plan digest against the station's"));
+    row(QStringLiteral("bandwidth"), tr("Bandwidth"), tr("Bytes per second in and out against the 5 KB/s radio budget"));
+    bandwidth_ = new QProgressBar(this);
+    bandwidth_->setRange(0, 100);
+    bandwidth_->setFormat(tr("%p % of the radio budget"));
+    bandwidth_->setToolTip(values_.value(QStringLiteral("bandwidth"))->toolTip());
+    grid->addWidget(bandwidth_, grid->rowCount(), 0, 1, 2);
+    setSnapshot({});
+}
+
+QString StatusPanel::fixName(int fixType)
+{
+    switch (fixType) {
+    case 6: return tr("RTK FIXED");
+    case 5: return tr("RTK FLOAT");
+    case 4: return tr("DGPS");
+    case 3: return tr("GPS 3D (no corrections)");
+    case 2: return tr("GPS 2D");
+    case -1: return tr("NO GNSS REPORT");
+    default: return tr("NO FIX");
+    }
+}
+
+QString StatusPanel::valueText(const QString& field) const
+{
+    const QLabel* l = values_.value(field);
+    return l ? l->text() : QString();
+}
+
+void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
+{
+    // Fix: colour AND words
+    QColor bg = QColor(200, 0, 0), fg = Qt::white;
+    if (s.fixType == 6)
+        bg = QColor(0, 130, 0);
+    else if (s.fixType == 5)
+        bg = QColor(255, 140, 0), fg = Qt::black;
+    else if (s.fixType == 4)
+        bg = QColor(255, 230, 0), fg = Qt::black;
+    QPalette pal = fix_->palette();
+    pal.setColor(QPalette::Window, bg);
+    pal.setColor(QPalette::WindowText, fg);
+    fix_->setPalette(pal);
+    fix_->setText(tr("Fix: %1").arg(fixName(s.fixType)));
+
+    const auto set = [this](const char* key, const QString& text) { values_.value(QLatin1String(key))->setText(text); };
+    set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
+                                   : QString::fromStdString(mission::missionStateName(static_cast<mission::MissionState>(s.missionState))) +
+                                         (s.armed ? tr(" (armed)") : QString()));
+    set("correction", s.correctionAge_s < 0 ? tr("not reported") : tr("%1 s").arg(s.correctionAge_s, 0, 'f', 1));
+    set("satellites", s.satellites < 0 ? tr("not reported") : QString::number(s.satellites));
+    set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
+    set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));
+    set("speed", orDash(s.hasPose, tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2)));
+    set("crosstrack", tr("%1 cm").arg(s.crossTrack_m * 100, 0, 'f', 1));
+    set("progress", s.missionTotal > 0 ? tr("%1 % (leg %2 of %3)").arg(s.progress() * 100, 0, 'f', 0).arg(s.missionSeq).arg(s.missionTotal)
+                                       : QStringLiteral("\u2014"));
+    set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")
+                    .arg(tr("%1 %").arg(s.loss * 100, 0, 'f', 1))
+                    .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))
+                    .arg(s.roundTrip_ms < 0 ? tr("n/a") : tr("%1 ms").arg(s.roundTrip_ms, 0, 'f', 0)));
+    const double total = s.in_Bps + s.out_Bps;
+    set("bandwidth", tr("in %1 + out %2 = %3 of %4 KB/s")
+                         .arg(s.in_Bps / 1000, 0, 'f', 2)
+                         .arg(s.out_Bps / 1000, 0, 'f', 2)
+                         .arg(total / 1000, 0, 'f', 2)
+                         .arg(s.budget_Bps / 1000, 0, 'f', 1));
+    bandwidth_->setValue(std::min(100, int(100 * total / s.budget_Bps)));
+    robotDigest_ = s.robotDigest;
+    showDigest();
+}
+
+void StatusPanel::setStationDigest(const QString& digest)
+{
+    stationDigest_ = digest;
+    showDigest();
+}
+
+void StatusPanel::showDigest()
+{
+    QString text;
+    if (robotDigest_.isEmpty())
+        text = tr("robot: not reported");
+    else if (stationDigest_.isEmpty())
+        text = tr("robot %1 (no station plan)").arg(robotDigest_);
+    else if (robotDigest_ == stationDigest_)
+        text = tr("\u2714 digests agree (%1)").arg(robotDigest_);
+    else
+        text = tr("\u2716 digests differ: robot %1, station %2").arg(robotDigest_, stationDigest_);
+    values_.value(QStringLiteral("digest"))->setText(text);
+}
+
+} // namespace parkbot::ui::live

@@ -1,0 +1,453 @@
+#include "parkbot/ui/livemap/camera_panel.hpp"
+
+#include <QBuffer>
+#include <QChart>
+#include <QChartView>
+#include <QGraphicsSimpleTextItem>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QPainter>
+#include <QScatterSeries>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkbot::ui::livemap {
+
+namespace {
+enum Column { ColTime, ColP, ColOutcome };
+constexpr int kIdRole = Qt::UserRole;
+constexpr int kLatRole = Qt::UserRole + 1;
+constexpr int kLonRole = Qt::UserRole + 2;
+constexpr int kHeightRole = Qt::UserRole + 3;
+
+QFont scaledFont(const QFont& base, double factor, bool bold)
+{
+    QFont f = base;
+    if (f.pointSizeF() > 0)
+        f.setPointSizeF(f.pointSizeF() * factor);
+    f.setBold(bold);
+    return f;
+}
+} // namespace
+
+/// The thumbnail, scaled to fit with its aspect ratio, on black (letterboxed).
+class ThumbnailView : public QWidget {
+public:
+    explicit ThumbnailView(QWidget* parent)
+        : QWidget(parent)
+    {
+        setMinimumSize(150, 112);
+        setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+        setAttribute(Qt::WA_OpaquePaintEvent, true);
+    }
+    void setImage(const QImage& image)
+    {
+        image_ = image;
+        update();
+    }
+    const QImage& image() const { return image_; }
+    QSize sizeHint() const override { return {300, 200}; }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        QPainter p(this);
+        p.fillRect(rect(), Qt::black);
+        if (image_.isNull()) {
+            QFont f = font();
+            f.setBold(true);
+            p.setFont(f);
+            p.setPen(Qt::white);
+            p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, CameraPanel::tr("No camera image yet"));
+            return;
+        }
+        const QSize s = image_.size().scaled(size(), Qt::KeepAspectRatio);
+        const QRect target(QPoint((width() - s.width()) / 2, (height() - s.height()) / 2), s);
+        p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+        p.drawImage(target, image_);
+    }
+
+private:
+    QImage image_;
+};
+
+CameraPanel::CameraPanel(QWidget* parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("cameraPanel"));
+    setAutoFillBackground(true);
+    // Everything stays at a readable size: when the dock is shorter than that, the panel
+    // scrolls instead of squeezing the chart and labels into each other.
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("cameraScroll"));
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    outer->addWidget(scroll);
+    auto* content = new QWidget(scroll);
+    content->setAutoFillBackground(true);
+    scroll->setWidget(content);
+    auto* layout = new QVBoxLayout(content);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->setSpacing(4);
+
+    thumbnail_ = new ThumbnailView(content);
+    thumbnail_->setObjectName(QStringLiteral("cameraThumbnail"));
+    thumbnail_->setToolTip(tr("The camera's latest image of the patch ahead of the robot"));
+    auto* top = new QHBoxLayout;
+    top->setSpacing(6);
+    top->addWidget(thumbnail_, 3);
+
+    caption_ = new QLabel(content);
+    caption_->setObjectName(QStringLiteral("cameraCaption"));
+    caption_->setFont(scaledFont(font(), 1.25, true));
+    caption_->setWordWrap(true);
+    caption_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    caption_->setMinimumWidth(110);
+    top->addWidget(caption_, 2);
+    layout->addLayout(top, 3);
+
+    chart_ = new QChart;
+    chart_->setAnimationOptions(QChart::NoAnimation);
+    chart_->setBackgroundBrush(Qt::white);
+    chart_->setBackgroundRoundness(0);
+    chart_->setMargins(QMargins(2, 2, 2, 2));
+    // QLegend does not wrap and truncates names in a narrow dock: the key is a word-wrapped
+    // label under the chart instead, the thresholds are labelled on the chart itself.
+    chart_->legend()->hide();
+
+    frameSeries_ = new QLineSeries;
+    frameSeries_->setName(tr("p(trash) per frame"));
+    frameSeries_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.5));
+    averageSeries_ = new QLineSeries;
+    averageSeries_->setPen(QPen(Qt::black, 3.0));
+    frameThreshold_ = new QLineSeries;
+    frameThreshold_->setPen(QPen(QColor(0xe6, 0x51, 0x00), 2.0, Qt::DashLine));
+    triggerThreshold_ = new QLineSeries;
+    triggerThreshold_->setPen(QPen(QColor(0xc6, 0x28, 0x28), 2.0, Qt::DashDotLine));
+    triggerSeries_ = new QScatterSeries;
+    triggerSeries_->setName(tr("pickup trigger"));
+    triggerSeries_->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    triggerSeries_->setMarkerSize(16);
+    triggerSeries_->setBrush(QColor(0xc6, 0x28, 0x28));
+    triggerSeries_->setPen(QPen(Qt::black, 1.5));
+
+    axisX_ = new QValueAxis;
+    axisX_->setTitleText(tr("robot time (s)"));
+    axisX_->setLabelFormat(QStringLiteral("%.0f"));
+    axisX_->setTickCount(4);
+    axisY_ = new QValueAxis;
+    axisY_->setRange(0.0, 1.0);
+    axisY_->setTickCount(3);
+    axisY_->setLabelFormat(QStringLiteral("%.1f"));
+    axisY_->setTitleText(tr("p(trash)"));
+    for (QValueAxis* a : {axisX_, axisY_}) {
+        a->setLabelsFont(scaledFont(font(), 1.0, true));
+        a->setTitleFont(scaledFont(font(), 1.0, false));
+        a->setLabelsColor(Qt::black);
+        a->setGridLineColor(QColor(0xcc, 0xcc, 0xcc));
+    }
+    chart_->addAxis(axisX_, Qt::AlignBottom);
+    chart_->addAxis(axisY_, Qt::AlignLeft);
+    for (QXYSeries* s : std::initializer_list<QXYSeries*>{frameThreshold_, triggerThreshold_, frameSeries_, averageSeries_, triggerSeries_}) {
+        chart_->addSeries(s);
+        s->attachAxis(axisX_);
+        s->attachAxis(axisY_);
+    }
+    frameThresholdLabel_ = new QGraphicsSimpleTextItem(chart_);
+    triggerThresholdLabel_ = new QGraphicsSimpleTextItem(chart_);
+    for (QGraphicsSimpleTextItem* t : {frameThresholdLabel_, triggerThresholdLabel_}) {
+        t->setFont(scaledFont(font(), 1.0, true));
+        t->setZValue(10);
+    }
+    frameThresholdLabel_->setBrush(QColor(0xb3, 0x3c, 0x00));
+    triggerThresholdLabel_->setBrush(QColor(0xa0, 0x1c, 0x1c));
+    connect(chart_, &QChart::plotAreaChanged, this, [this] { placeThresholdLabels(); });
+
+    chartView_ = new QChartView(chart_, content);
+    chartView_->setObjectName(QStringLiteral("cameraChart"));
+    chartView_->setRenderHint(QPainter::Antialiasing, true);
+    chartView_->setMinimumHeight(170);
+    chartView_->setToolTip(tr("Each frame's p(trash), the moving average of the decision window, the paper's thresholds and the pickup triggers"));
+    layout->addWidget(chartView_, 4);
+
+    key_ = new QLabel(content);
+    key_->setObjectName(QStringLiteral("cameraChartKey"));
+    key_->setWordWrap(true);
+    key_->setTextFormat(Qt::RichText);
+    layout->addWidget(key_);
+
+    readout_ = new QLabel(content);
+    readout_->setObjectName(QStringLiteral("cameraReadout"));
+    readout_->setFont(scaledFont(font(), 1.1, true));
+    readout_->setWordWrap(true);
+    layout->addWidget(readout_);
+
+    list_ = new QTreeWidget(content);
+    list_->setObjectName(QStringLiteral("detectionList"));
+    list_->setColumnCount(3);
+    list_->setHeaderLabels({tr("Time (s)"), tr("p(trash)"), tr("Outcome")});
+    list_->setRootIsDecorated(false);
+    list_->setUniformRowHeights(true);
+    list_->setAlternatingRowColors(true);
+    list_->setIconSize(QSize(18, 18));
+    list_->setMinimumHeight(80);
+    list_->setToolTip(tr("Detections; click one (or press Enter) to centre the map on it"));
+    list_->header()->setStretchLastSection(true);
+    list_->header()->setSectionResizeMode(ColTime, QHeaderView::ResizeToContents);
+    list_->header()->setSectionResizeMode(ColP, QHeaderView::ResizeToContents);
+    connect(list_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) { onItemChosen(item); });
+    connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) { onItemChosen(item); });
+    layout->addWidget(list_, 2);
+
+    flushTimer_ = new QTimer(this);
+    flushTimer_->setInterval(kFlushInterval_ms);
+    connect(flushTimer_, &QTimer::timeout, this, &CameraPanel::flushSeries);
+    flushTimer_->start();
+
+    restartChart();
+}
+
+void CameraPanel::setWindow_s(double seconds)
+{
+    if (!(seconds >= 1.0))
+        return;
+    window_s_ = seconds;
+    dirty_ = true;
+}
+
+void CameraPanel::setDecisionParameters(const perception::DecisionParameters& parameters)
+{
+    rule_ = perception::TrashDecisionRule(parameters); // throws before anything changes
+    restartChart();
+}
+
+int CameraPanel::detectionCount() const
+{
+    return list_->topLevelItemCount();
+}
+
+void CameraPanel::restartChart()
+{
+    rule_ = perception::TrashDecisionRule(rule_.parameters()); // window and cooldown afresh
+    latest_ = {};
+    frames_.clear();
+    triggerTimes_.clear();
+    triggerPoints_.clear();
+    frameCount_ = 0;
+    const auto& p = rule_.parameters();
+    averageSeries_->setName(tr("moving average of %1").arg(p.window));
+    // Line style and a word in the key, not colour alone: thin blue, thick black, triangles.
+    key_->setText(QStringLiteral("<span style='color:#1565c0'>\u2500\u2500</span> %1 &nbsp; <b>\u2501\u2501</b> %2 &nbsp; "
+                                 "<span style='color:#c62828'>\u25b2</span> %3")
+                      .arg(tr("p(trash) per frame (thin)").toHtmlEscaped(), tr("moving average of %1 (thick)").arg(p.window).toHtmlEscaped(),
+                           tr("pickup trigger").toHtmlEscaped()));
+    frameThresholdLabel_->setText(tr("%1 frame is trash").arg(p.frameThreshold, 0, 'g', 3));
+    triggerThresholdLabel_->setText(tr("%1 pickup starts").arg(p.triggerAbove, 0, 'g', 3));
+    dirty_ = true;
+    flushSeries();
+    placeThresholdLabels();
+    updateCaption();
+}
+
+void CameraPanel::clear()
+{
+    list_->clear();
+    haveThumbnail_ = false;
+    thumbnail_->setImage({});
+    restartChart();
+}
+
+void CameraPanel::addFrameVerdict(double t_s, double p_trash)
+{
+    if (!std::isfinite(t_s) || !std::isfinite(p_trash))
+        return;
+    if (!frames_.empty() && t_s < frames_.back().t_s - 1.0)
+        restartChart();
+    latest_ = rule_.addFrame(t_s, p_trash);
+    frames_.push_back({t_s, p_trash, latest_.movingAverage});
+    ++frameCount_;
+    if (latest_.trigger) {
+        triggerTimes_.push_back(t_s);
+        triggerPoints_.emplace_back(t_s, latest_.movingAverage);
+    }
+    // Keep a little more than the window, for the thumbnail's p look-up.
+    while (!frames_.empty() && frames_.front().t_s < t_s - window_s_ - 5.0)
+        frames_.pop_front();
+    dirty_ = true;
+}
+
+void CameraPanel::flushSeries()
+{
+    if (!dirty_)
+        return;
+    dirty_ = false;
+    const double tEnd = frames_.empty() ? window_s_ : std::max(window_s_, frames_.back().t_s);
+    const double tStart = tEnd - window_s_;
+    QList<QPointF> p, ma;
+    p.reserve(static_cast<qsizetype>(frames_.size()));
+    ma.reserve(static_cast<qsizetype>(frames_.size()));
+    for (const Frame& f : frames_) {
+        if (f.t_s < tStart)
+            continue;
+        p.append({f.t_s, f.p});
+        ma.append({f.t_s, f.movingAverage});
+    }
+    QList<QPointF> trig;
+    for (const QPointF& t : triggerPoints_)
+        if (t.x() >= tStart)
+            trig.append(t);
+    frameSeries_->replace(p);
+    averageSeries_->replace(ma);
+    triggerSeries_->replace(trig);
+    const auto& par = rule_.parameters();
+    frameThreshold_->replace(QList<QPointF>{{tStart, par.frameThreshold}, {tEnd, par.frameThreshold}});
+    triggerThreshold_->replace(QList<QPointF>{{tStart, par.triggerAbove}, {tEnd, par.triggerAbove}});
+    axisX_->setRange(tStart, tEnd);
+
+    if (frameCount_ == 0) {
+        readout_->setText(tr("No frames yet"));
+    } else {
+        readout_->setText(tr("Moving average of %1: %2 (pickup above %3) \u2013 %n trigger(s)", nullptr, static_cast<int>(triggerTimes_.size()))
+                              .arg(par.window)
+                              .arg(latest_.movingAverage, 0, 'f', 2)
+                              .arg(par.triggerAbove, 0, 'f', 2));
+    }
+    updateCaption();
+}
+
+void CameraPanel::placeThresholdLabels()
+{
+    const QRectF plot = chart_->plotArea();
+    if (plot.isEmpty())
+        return;
+    const auto& par = rule_.parameters();
+    const auto yOf = [&](double v) { return plot.bottom() - (v - axisY_->min()) / (axisY_->max() - axisY_->min()) * plot.height(); };
+    for (auto [label, value] : {std::pair{frameThresholdLabel_, par.frameThreshold}, std::pair{triggerThresholdLabel_, par.triggerAbove}}) {
+        const QRectF b = label->boundingRect();
+        // Just above its line at the left end, where the newest data (right) does not run.
+        label->setPos(plot.left() + 4, yOf(value) - b.height() - 1);
+    }
+}
+
+void CameraPanel::setThumbnail(const QImage& image, double t_s)
+{
+    thumbnail_->setImage(image);
+    haveThumbnail_ = !image.isNull();
+    thumbnail_t_s_ = t_s;
+    updateCaption();
+}
+
+QImage CameraPanel::thumbnail() const
+{
+    return thumbnail_->image();
+}
+
+QString CameraPanel::captionText() const
+{
+    return caption_->text();
+}
+
+void CameraPanel::updateCaption()
+{
+    if (!haveThumbnail_) {
+        caption_->setText(frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(frames_.back().t_s, 0, 'f', 1).arg(frames_.back().p, 0, 'f', 2));
+        return;
+    }
+    // The frame closest in time to the image, within a quarter second.
+    const Frame* best = nullptr;
+    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+        if (std::abs(it->t_s - thumbnail_t_s_) <= 0.25 && (!best || std::abs(it->t_s - thumbnail_t_s_) < std::abs(best->t_s - thumbnail_t_s_)))
+            best = &*it;
+        if (it->t_s < thumbnail_t_s_ - 0.25)
+            break;
+    }
+    if (!best) {
+        caption_->setText(tr("Image at t = %1 s: p(trash) not received").arg(thumbnail_t_s_, 0, 'f', 1));
+        return;
+    }
+    const bool trash = best->p >= rule_.parameters().frameThreshold;
+    caption_->setText(tr("Image at t = %1 s: p(trash) %2, %3")
+                          .arg(thumbnail_t_s_, 0, 'f', 1)
+                          .arg(best->p, 0, 'f', 2)
+                          .arg(trash ? tr("TRASH") : tr("no trash")));
+}
+
+QTreeWidgetItem* CameraPanel::itemFor(quint32 id) const
+{
+    for (int i = 0; i < list_->topLevelItemCount(); ++i) {
+        QTreeWidgetItem* it = list_->topLevelItem(i);
+        if (it->data(ColTime, kIdRole).toUInt() == id)
+            return it;
+    }
+    return nullptr;
+}
+
+void CameraPanel::addDetection(quint32 id, double t_s, const GeoPoint& position, double p_trash, const QImage& thumbnail)
+{
+    QTreeWidgetItem* item = itemFor(id);
+    if (!item) {
+        item = new QTreeWidgetItem(list_);
+        item->setData(ColTime, kIdRole, id);
+        item->setText(ColOutcome, outcomeText(DetectionOutcome::Pending));
+        item->setIcon(ColOutcome, outcomeIcon(DetectionOutcome::Pending, 18));
+    }
+    item->setText(ColTime, QString::number(t_s, 'f', 1));
+    item->setText(ColP, std::isfinite(p_trash) ? QString::number(p_trash, 'f', 2) : tr("unknown"));
+    item->setData(ColTime, kLatRole, position.lat_deg);
+    item->setData(ColTime, kLonRole, position.lon_deg);
+    item->setData(ColTime, kHeightRole, position.height_m);
+    // The row's tooltip shows the detection's thumbnail (inline PNG), so the list alone tells
+    // what was seen.
+    QString tip = QStringLiteral("<b>%1</b>").arg(tr("Detection %1; click to centre the map on it").arg(id).toHtmlEscaped());
+    if (!thumbnail.isNull()) {
+        QByteArray png;
+        QBuffer buffer(&png);
+        buffer.open(QIODevice::WriteOnly);
+        thumbnail.scaled(160, 160, Qt::KeepAspectRatio, Qt::SmoothTransformation).save(&buffer, "PNG");
+        tip += QStringLiteral("<br><img src=\"data:image/png;base64,%1\">").arg(QString::fromLatin1(png.toBase64()));
+    }
+    for (int c = ColTime; c <= ColOutcome; ++c)
+        item->setToolTip(c, tip);
+    list_->scrollToItem(item);
+}
+
+void CameraPanel::setDetectionOutcome(quint32 id, DetectionOutcome outcome)
+{
+    QTreeWidgetItem* item = itemFor(id);
+    if (!item)
+        return;
+    item->setText(ColOutcome, outcomeText(outcome));
+    item->setIcon(ColOutcome, outcomeIcon(outcome, 18));
+}
+
+void CameraPanel::selectDetection(quint32 id)
+{
+    if (QTreeWidgetItem* item = itemFor(id)) {
+        const QSignalBlocker block(list_);
+        list_->setCurrentItem(item);
+        list_->scrollToItem(item);
+    }
+}
+
+void CameraPanel::onItemChosen(QTreeWidgetItem* item)
+{
+    if (!item)
+        return;
+    const GeoPoint p{item->data(ColTime, kLatRole).toDouble(), item->data(ColTime, kLonRole).toDouble(), item->data(ColTime, kHeightRole).toDouble()};
+    emit detectionSelected(item->data(ColTime, kIdRole).toUInt());
+    emit centreRequested(p);
+}
+
+} // namespace parkbot::ui::livemap

@@ -1,0 +1,309 @@
+#include "parkbot/ui/livemap/messages_panel.hpp"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPushButton>
+#include <QScrollBar>
+#include <QTimer>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include <array>
+#include <cmath>
+
+namespace parkbot::ui::livemap {
+
+QIcon severityIcon(int severity, int px)
+{
+    QPixmap pm(px, px);
+    pm.fill(Qt::transparent);
+    QPainter p(&pm);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    const QRectF r(1.5, 1.5, px - 3.0, px - 3.0);
+    const QPointF c = r.center();
+    QFont f = p.font();
+    f.setBold(true);
+    f.setPixelSize(std::max(7, static_cast<int>(px * 0.62)));
+    p.setFont(f);
+    p.setPen(QPen(Qt::black, 1.5));
+    if (severity <= 2) { // octagon, white "!"
+        QPolygonF oct;
+        for (int k = 0; k < 8; ++k) {
+            const double a = (22.5 + 45.0 * k) * 3.14159265358979323846 / 180.0;
+            oct << QPointF(c.x() + r.width() / 2 * std::cos(a), c.y() + r.height() / 2 * std::sin(a));
+        }
+        p.setBrush(QColor(0xb7, 0x1c, 0x1c));
+        p.drawPolygon(oct);
+        p.setPen(Qt::white);
+        p.drawText(r, Qt::AlignCenter, QStringLiteral("!"));
+    } else if (severity == 3) { // circle with a white cross
+        p.setBrush(QColor(0xd3, 0x2f, 0x2f));
+        p.drawEllipse(r);
+        p.setPen(QPen(Qt::white, std::max(1.5, px / 9.0), Qt::SolidLine, Qt::RoundCap));
+        const double d = r.width() * 0.22;
+        p.drawLine(QPointF(c.x() - d, c.y() - d), QPointF(c.x() + d, c.y() + d));
+        p.drawLine(QPointF(c.x() - d, c.y() + d), QPointF(c.x() + d, c.y() - d));
+    } else if (severity == 4) { // triangle, black "!"
+        QPolygonF tri;
+        tri << QPointF(c.x(), r.top()) << r.bottomRight() << r.bottomLeft();
+        p.setBrush(QColor(0xff, 0xb3, 0x00));
+        p.drawPolygon(tri);
+        p.setPen(Qt::black);
+        p.drawText(r.adjusted(0, r.height() * 0.25, 0, 0), Qt::AlignCenter, QStringLiteral("!"));
+    } else if (severity <= 6) { // round "i"
+        p.setBrush(severity == 5 ? QColor(0x15, 0x65, 0xc0) : QColor(0x61, 0x61, 0x61));
+        p.drawEllipse(r);
+        p.setPen(Qt::white);
+        p.drawText(r, Qt::AlignCenter, QStringLiteral("i"));
+    } else { // debug: a small hollow square
+        p.setBrush(Qt::white);
+        p.drawRect(r.adjusted(r.width() * 0.2, r.height() * 0.2, -r.width() * 0.2, -r.height() * 0.2));
+    }
+    p.end();
+    return QIcon(pm);
+}
+
+MessageFilterProxy::MessageFilterProxy(QObject* parent)
+    : QSortFilterProxyModel(parent)
+{
+    setDynamicSortFilter(true);
+    // Drawn once per severity: data() runs for every visible row on every repaint.
+    for (int sev = 0; sev < 8; ++sev)
+        icons_[static_cast<std::size_t>(sev)] = severityIcon(sev);
+}
+
+void MessageFilterProxy::setMaxSeverity(int severity)
+{
+    maxSeverity_ = std::clamp(severity, 0, 7);
+    invalidateRowsFilter();
+}
+
+void MessageFilterProxy::setText(const QString& text)
+{
+    text_ = text.trimmed();
+    invalidateRowsFilter();
+}
+
+bool MessageFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const
+{
+    const QAbstractItemModel* m = sourceModel();
+    const QModelIndex sev = m->index(sourceRow, MessageLogModel::ColSeverity, sourceParent);
+    if (m->data(sev, MessageLogModel::SeverityRole).toInt() > maxSeverity_)
+        return false;
+    if (text_.isEmpty())
+        return true;
+    for (int col : {MessageLogModel::ColText, MessageLogModel::ColSource, MessageLogModel::ColSeverity})
+        if (m->data(m->index(sourceRow, col, sourceParent)).toString().contains(text_, Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
+QVariant MessageFilterProxy::data(const QModelIndex& index, int role) const
+{
+    if (role == Qt::DecorationRole && index.column() == MessageLogModel::ColSeverity) {
+        const int sev = std::clamp(QSortFilterProxyModel::data(index, MessageLogModel::SeverityRole).toInt(), 0, 7);
+        return icons_[static_cast<std::size_t>(sev)];
+    }
+    if (role == Qt::FontRole && QSortFilterProxyModel::data(index, MessageLogModel::ImportantRole).toBool()) {
+        QFont f;
+        f.setBold(true);
+        return f;
+    }
+    return QSortFilterProxyModel::data(index, role);
+}
+
+MessagesPanel::MessagesPanel(QWidget* parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("messagesPanel"));
+    setAutoFillBackground(true);
+    clock_.start();
+    model_ = new MessageLogModel(this);
+    proxy_ = new MessageFilterProxy(this);
+    proxy_->setSourceModel(model_);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->setSpacing(4);
+
+    auto* filters = new QHBoxLayout;
+    severityBox_ = new QComboBox(this);
+    severityBox_->setObjectName(QStringLiteral("severityFilter"));
+    severityBox_->setToolTip(tr("Show messages of this severity and more severe ones"));
+    for (int s = 7; s >= 0; --s)
+        severityBox_->addItem(severityIcon(s, 16), s == 7 ? tr("All") : tr("%1 and worse").arg(severityName(s)), s);
+    severityBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    filters->addWidget(severityBox_);
+    textBox_ = new QLineEdit(this);
+    textBox_->setObjectName(QStringLiteral("textFilter"));
+    textBox_->setPlaceholderText(tr("Filter text"));
+    textBox_->setClearButtonEnabled(true);
+    textBox_->setToolTip(tr("Show only messages containing this text"));
+    filters->addWidget(textBox_, 1);
+    layout->addLayout(filters);
+
+    auto* badgeRow = new QHBoxLayout;
+    badge_ = new QLabel(this);
+    badge_->setObjectName(QStringLiteral("messagesBadge"));
+    badge_->setWordWrap(true);
+    badge_->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: black; border: 2px solid #b71c1c; border-radius: 4px; padding: 3px; font-weight: bold; }"));
+    badge_->setVisible(false);
+    badgeRow->addWidget(badge_, 1);
+    ackButton_ = new QPushButton(tr("Mark all seen"), this);
+    ackButton_->setObjectName(QStringLiteral("acknowledgeMessages"));
+    ackButton_->setToolTip(tr("Count every important message as seen"));
+    ackButton_->setEnabled(false);
+    badgeRow->addWidget(ackButton_);
+    layout->addLayout(badgeRow);
+
+    view_ = new QTreeView(this);
+    view_->setObjectName(QStringLiteral("messagesView"));
+    view_->setModel(proxy_);
+    view_->setRootIsDecorated(false);
+    view_->setUniformRowHeights(true);
+    view_->setAlternatingRowColors(true);
+    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    view_->setIconSize(QSize(18, 18));
+    view_->setTextElideMode(Qt::ElideRight); // the full text is in the row's tooltip
+    view_->header()->setStretchLastSection(true);
+    view_->header()->setSectionResizeMode(MessageLogModel::ColTime, QHeaderView::ResizeToContents);
+    view_->header()->setSectionResizeMode(MessageLogModel::ColSeverity, QHeaderView::ResizeToContents);
+    view_->header()->setSectionResizeMode(MessageLogModel::ColSource, QHeaderView::ResizeToContents);
+    layout->addWidget(view_, 1);
+
+    // A narrow dock elides long texts in the table: the chosen message (or the newest one)
+    // is always readable in full here.
+    detail_ = new QLabel(this);
+    detail_->setObjectName(QStringLiteral("messageDetail"));
+    detail_->setWordWrap(true);
+    detail_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    detail_->setFrameShape(QFrame::StyledPanel);
+    detail_->setMinimumHeight(detail_->fontMetrics().height() * 2 + 8);
+    layout->addWidget(detail_);
+    connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this] { showDetail(); });
+
+    seenTimer_ = new QTimer(this);
+    seenTimer_->setInterval(kSeenCheck_ms);
+    connect(seenTimer_, &QTimer::timeout, this, &MessagesPanel::checkSeen);
+
+    connect(model_, &MessageLogModel::messageAppended, this, &MessagesPanel::onAppended);
+    connect(severityBox_, &QComboBox::currentIndexChanged, this, [this] { proxy_->setMaxSeverity(severityBox_->currentData().toInt()); });
+    connect(textBox_, &QLineEdit::textChanged, proxy_, &MessageFilterProxy::setText);
+    connect(ackButton_, &QPushButton::clicked, this, &MessagesPanel::acknowledgeAll);
+    connect(proxy_, &QAbstractItemModel::modelReset, this, [this] { showDetail(); });
+    connect(proxy_, &QAbstractItemModel::layoutChanged, this, [this] { showDetail(); });
+    publishBadge();
+    showDetail();
+}
+
+void MessagesPanel::addRobotStatusText(int severity, const QString& text)
+{
+    model_->append(severity, text, true);
+}
+
+void MessagesPanel::addStationEvent(int severity, const QString& text)
+{
+    model_->append(severity, text, false);
+}
+
+void MessagesPanel::onAppended(quint64 serial, int severity)
+{
+    // Follow the newest message while the operator is at the bottom (not reading back).
+    QScrollBar* bar = view_->verticalScrollBar();
+    if (bar->value() >= bar->maximum() - 2)
+        QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
+    if (!view_->currentIndex().isValid())
+        showDetail();
+    if (isImportant(severity)) {
+        unseen_.emplace(serial, -1);
+        if (!seenTimer_->isActive())
+            seenTimer_->start();
+    }
+    publishBadge();
+}
+
+void MessagesPanel::showDetail()
+{
+    QModelIndex idx = view_->currentIndex();
+    if (!idx.isValid() && proxy_->rowCount() > 0)
+        idx = proxy_->index(proxy_->rowCount() - 1, 0);
+    if (!idx.isValid()) {
+        detail_->setText(tr("No messages"));
+        return;
+    }
+    const int row = proxy_->mapToSource(idx).row();
+    const LogMessage& m = model_->message(row);
+    detail_->setText(tr("%1 %2 (%3): %4")
+                         .arg(m.stationTime.toLocalTime().toString(QStringLiteral("HH:mm:ss")), severityName(m.severity),
+                              m.fromRobot ? tr("robot") : tr("station"), m.text));
+}
+
+void MessagesPanel::acknowledgeAll()
+{
+    unseen_.clear();
+    seenTimer_->stop();
+    publishBadge();
+}
+
+void MessagesPanel::clear()
+{
+    model_->clear();
+    acknowledgeAll();
+}
+
+void MessagesPanel::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (!unseen_.empty())
+        seenTimer_->start();
+}
+
+void MessagesPanel::checkSeen()
+{
+    const qint64 now = clock_.elapsed();
+    const bool panelShown = isVisible() && !visibleRegion().isEmpty() && !(window()->windowState() & Qt::WindowMinimized);
+    const QRect viewport = view_->viewport()->rect();
+    for (auto it = unseen_.begin(); it != unseen_.end();) {
+        const int row = model_->rowOfSerial(it->first);
+        if (row < 0) { // dropped at capacity: it can no longer be shown
+            it = unseen_.erase(it);
+            continue;
+        }
+        bool onScreen = false;
+        if (panelShown) {
+            const QModelIndex idx = proxy_->mapFromSource(model_->index(row, MessageLogModel::ColText));
+            onScreen = idx.isValid() && viewport.intersects(view_->visualRect(idx));
+        }
+        if (!onScreen) {
+            it->second = -1;
+        } else if (it->second < 0) {
+            it->second = now;
+        } else if (now - it->second >= kSeenAfter_ms) {
+            it = unseen_.erase(it);
+            continue;
+        }
+        ++it;
+    }
+    if (unseen_.empty())
+        seenTimer_->stop();
+    publishBadge();
+}
+
+void MessagesPanel::publishBadge()
+{
+    const int n = unseenImportant();
+    if (n == lastPublished_)
+        return;
+    lastPublished_ = n;
+    badge_->setVisible(n > 0);
+    badge_->setText(tr("%n important message(s) not seen yet", nullptr, n));
+    ackButton_->setEnabled(n > 0);
+    emit unseenImportantChanged(n);
+}
+
+} // namespace parkbot::ui::livemap
