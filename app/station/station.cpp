@@ -57,7 +57,11 @@ Station::Station(StationOptions options, QObject* parent)
 
 Station::~Station()
 {
-    // Widgets first: they hold pointers into the library and the database.
+    // The live half first (it stops the demo's robot and closes the link while the panels it
+    // reports to still exist), then the widgets (they hold pointers into the library and the
+    // database).
+    delete live_;
+    live_ = nullptr;
     window_.reset();
 }
 

@@ -135,8 +135,10 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
 
 StationLive::~StationLive()
 {
-    if (demo_)
+    if (demo_) {
+        demo_->disconnect(this); // its last words would go to panels being torn down
         demo_->stop();
+    }
     live_->connection().disconnectLink();
 }
 

@@ -22,5 +22,5 @@ parkbot_add_qt_test(NAME test_boundary_drive SOURCES test_boundary_drive.cpp
 add_dependencies(test_boundary_drive parkbot-onboard)
 # The whole window as parkbot-station wires it (app/station Station): open, plan like the CLI, drop, settings, German.
 parkbot_add_qt_test(NAME test_station_window SOURCES test_station_window.cpp
-                    LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 180)
-add_dependencies(test_station_window parkbot parkbot-station)
+                    LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 300)
+add_dependencies(test_station_window parkbot parkbot-station parkbot-onboard)

@@ -2,6 +2,14 @@
 // opened from the command line, by the File menu or dropped on the window is checked and
 // planned with the same library as `parkbot plan`; settings persist; German is loaded.
 #include "station.hpp"
+#include "station_live.hpp"
+
+#include "parkbot/comms/station/live_station.hpp"
+#include "parkbot/comms/station/readiness.hpp"
+#include "parkbot/comms/station/run_controller.hpp"
+#include "parkbot/records/sqlite_trial_store.hpp"
+#include "parkbot/ui/livemap/camera_panel.hpp"
+#include "parkbot/ui/livemap/robot_layer.hpp"
 
 #include "parkbot/ui/main_window.hpp"
 #include "parkbot/ui/map/layer_list_widget.hpp"
@@ -38,6 +46,7 @@ private slots:
     void settingsPersistRecentFilesUnitsAndLayers();
     void germanInterface();
     void stationHelpListsTheOptions();
+    void demoRunsTheRealRobotOnTheMapAndRecordsIt();
 
 private:
     QTemporaryDir dir_;
@@ -55,6 +64,8 @@ void TestStationWindow::initTestCase()
     QCoreApplication::setOrganizationName(QStringLiteral("ParkbotTest"));
     QCoreApplication::setApplicationName(QStringLiteral("test_station_window"));
     QVERIFY(dir_.isValid());
+    // The demo finds the simulated robot beside the station; a test runs from tests/.
+    qputenv("PARKBOT_ONBOARD", test::binary(QStringLiteral("parkbot-onboard")).toLocal8Bit());
 }
 
 void TestStationWindow::init()
@@ -191,6 +202,43 @@ void TestStationWindow::stationHelpListsTheOptions()
     const test::ProcessResult bad = test::runProcess(test::binary(QStringLiteral("parkbot-station")), {QStringLiteral("--speed-up"), QStringLiteral("5")});
     QCOMPARE(bad.exitCode, 2);
     QVERIFY(bad.err.contains("--demo"));
+}
+
+// parkbot-station --demo as wired: the real parkbot-onboard --sim child, its poses move the robot
+// on the map, its frame verdicts and thumbnails reach the camera panel, F1 e-stops it, and the
+// run is a trial in the records database with its streams.
+void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
+{
+    station::StationOptions o = options();
+    o.databasePath = dir_.filePath(QStringLiteral("demo.sqlite"));
+    o.demo = true;
+    o.demoSpeedUp = 20;
+    station::Station s(o);
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    station::StationLive* live = s.live();
+    ui::livemap::RobotLayer* robot = live->robotLayer();
+    QTRY_VERIFY_WITH_TIMEOUT(robot->hasPose(), 60000);
+    const QPointF first = robot->robotItem()->scenePos();
+    QTRY_VERIFY_WITH_TIMEOUT(QLineF(first, robot->robotItem()->scenePos()).length() > 0.5, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->frameCount() > 20, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->detectionCount() > 0, 90000);
+    QCOMPARE(int(live->live().readiness().report().state), int(comms::station::ReadinessState::Running));
+    QSignalSpy ended(&live->live().run(), &comms::station::RunController::trialEnded);
+    QTest::keyClick(s.window()->mapView(), Qt::Key_F1); // the application-wide e-stop
+    QVERIFY(ended.wait(15000));
+    QCOMPARE(ended.first().at(1).toString(), QStringLiteral("e-stopped"));
+
+    records::SqliteStoreOptions readOnly;
+    readOnly.readOnly = true;
+    records::SqliteTrialStore store(o.databasePath.toStdString(), readOnly);
+    const auto trials = store.listTrials({});
+    QCOMPARE(trials.size(), std::size_t(1));
+    QCOMPARE(trials.front().outcome, std::string("e-stopped"));
+    const auto counts = store.counts(trials.front().id);
+    QVERIFY(counts.poses > 10);
+    QVERIFY(counts.classifications > 100);
+    QVERIFY(counts.frames > 100);
 }
 
 QTEST_MAIN(TestStationWindow)
