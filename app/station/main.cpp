@@ -8,7 +8,19 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTextStream>
+#include <QTimer>
 #include <QTranslator>
+
+#include <atomic>
+#include <csignal>
+
+namespace {
+// SIGTERM / SIGINT (a service manager, Ctrl-C, `kill`): the handler only sets a flag; the event
+// loop then closes the station as the window's close would (the demo's robot stopped, the trial
+// and the records closed) and the process exits 0: a requested stop is not a failure.
+std::atomic<int> stopSignal{0};
+extern "C" void onStopSignal(int signal) { stopSignal = signal; }
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -81,5 +93,18 @@ int main(int argc, char* argv[])
     }
     if (!error.isEmpty())
         err << "parkbot-station: " << error << '\n';
-    return QApplication::exec();
+    std::signal(SIGTERM, onStopSignal);
+    std::signal(SIGINT, onStopSignal);
+    QTimer stopWatch;
+    QObject::connect(&stopWatch, &QTimer::timeout, &app, [&err] {
+        if (const int sig = stopSignal.exchange(0)) {
+            err << "parkbot-station: " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ", closing\n";
+            err.flush();
+            QApplication::closeAllWindows();
+            QApplication::quit();
+        }
+    });
+    stopWatch.start(100);
+    const int code = QApplication::exec();
+    return code;
 }
