@@ -26,6 +26,7 @@
 #include "parkbot/ui/live/manual_drive_controller.hpp"
 #include "parkbot/ui/live/readiness_bar.hpp"
 #include "parkbot/ui/live/status_panel.hpp"
+#include "parkbot/ui/live/trial_recording.hpp"
 #include "parkbot/ui/livemap/camera_panel.hpp"
 #include "parkbot/ui/livemap/coverage_layer.hpp"
 #include "parkbot/ui/livemap/detection_layer.hpp"
@@ -102,15 +103,8 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
     connect(boundary_.get(), &comms::station::BoundaryRecorder::ringClosed, this, &StationLive::recordedBoundary);
 
     // Trials: RunController calls these when a run starts and ends.
-    comms::station::TrialRecordHooks hooks;
-    hooks.begin = [this](const QString& fieldName, const QString& geojson) -> qint64 {
-        if (!recorder_->isOpen())
-            throw Error("the records database is not open");
-        records::TrialHeader h;
-        h.startedUtc = records::nowIsoUtc();
-        h.fieldName = fieldName.toStdString();
-        h.fieldGeoJson = geojson.toStdString();
-        h.softwareVersion = PARKBOT_VERSION_STRING;
+    live_->run().setRecordHooks(ui::live::recordTrialsIn(*recorder_, QStringLiteral(PARKBOT_VERSION_STRING),
+                                                         [this](records::TrialHeader& h) {
         h.robotName = live_->connection().url().toStdString();
         if (auto* v = live_->connection().activeVehicle())
             h.robotSysid = v->sysid();
@@ -118,19 +112,7 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
             recorder_->writer()->withStore([&](records::TrialStore& s) {
                 h.fieldVersionId = s.fieldVersionFor(h.fieldName, h.fieldGeoJson, field_->area_m2());
             });
-        const qint64 id = recorder_->beginTrial(h);
-        if (id == 0)
-            throw Error(recorder_->failure().toStdString());
-        return id;
-    };
-    hooks.end = [this](qint64, const QString& outcome, const QJsonObject& summary) {
-        records::TrialEnd e;
-        e.endedUtc = records::nowIsoUtc();
-        e.outcome = outcome.toStdString();
-        e.summaryJson = QJsonDocument(summary).toJson(QJsonDocument::Compact).toStdString();
-        recorder_->endTrial(e);
-    };
-    live_->run().setRecordHooks(std::move(hooks));
+    }));
 }
 
 StationLive::~StationLive()

@@ -21,6 +21,7 @@
 #include "parkbot/ui/live/manual_drive_controller.hpp"
 #include "parkbot/ui/live/readiness_bar.hpp"
 #include "parkbot/ui/live/status_panel.hpp"
+#include "parkbot/records/trial_recorder.hpp"
 #include "parkbot/ui/live/trial_recording.hpp"
 #include "test_data.hpp"
 
@@ -328,9 +329,10 @@ void TestStationLive::demoRunsAndRecordsItsTrial()
 {
     QTemporaryDir dir;
     const QString dbPath = dir.filePath(QStringLiteral("station.db"));
-    records::Database db(dbPath.toStdString());
+    records::TrialRecorder recorder;
+    QVERIFY(recorder.open(dbPath));
     LiveStation station;
-    station.run().setRecordHooks(ui::live::recordTrialsIn(db, QStringLiteral("test")));
+    station.run().setRecordHooks(ui::live::recordTrialsIn(recorder, QStringLiteral("test")));
     DemoOptions options;
     options.fieldPath = test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
     options.onboardExecutable = test::binary(QStringLiteral("parkbot-onboard"));

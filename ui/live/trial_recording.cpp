@@ -1,26 +1,40 @@
 #include "parkbot/ui/live/trial_recording.hpp"
 
-#include "parkbot/records/trial_rows.hpp"
+#include "parkbot/core/error.hpp"
+#include "parkbot/records/rows.hpp"
+#include "parkbot/records/trial_recorder.hpp"
+#include "parkbot/records/utc_time.hpp"
 
-#include <QDateTime>
 #include <QJsonDocument>
 
 namespace parkbot::ui::live {
 
-namespace {
-std::string nowUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString(); }
-} // namespace
-
-comms::station::TrialRecordHooks recordTrialsIn(records::Database& db, const QString& softwareVersion)
+comms::station::TrialRecordHooks recordTrialsIn(records::TrialRecorder& recorder, const QString& softwareVersion,
+                                                std::function<void(records::TrialHeader&)> describe)
 {
     comms::station::TrialRecordHooks hooks;
-    hooks.begin = [&db, version = softwareVersion.toStdString()](const QString& fieldName, const QString& geojson) -> qint64 {
-        return records::beginTrial(db, {nowUtc(), fieldName.toStdString(), geojson.toStdString(), version});
+    hooks.begin = [&recorder, version = softwareVersion.toStdString(), describe](const QString& fieldName,
+                                                                                 const QString& geojson) -> qint64 {
+        if (!recorder.isOpen())
+            throw Error("the records database is not open");
+        records::TrialHeader h;
+        h.startedUtc = records::nowIsoUtc();
+        h.fieldName = fieldName.toStdString();
+        h.fieldGeoJson = geojson.toStdString();
+        h.softwareVersion = version;
+        if (describe)
+            describe(h);
+        const qint64 id = recorder.beginTrial(h);
+        if (id == 0)
+            throw Error(recorder.failure().toStdString());
+        return id;
     };
-    hooks.end = [&db](qint64 id, const QString& outcome, const QJsonObject& summary) {
-        QJsonObject notes = summary;
-        notes.insert(QStringLiteral("outcome"), outcome);
-        records::endTrial(db, id, nowUtc(), QJsonDocument(notes).toJson(QJsonDocument::Compact).toStdString());
+    hooks.end = [&recorder](qint64, const QString& outcome, const QJsonObject& summary) {
+        records::TrialEnd e;
+        e.endedUtc = records::nowIsoUtc();
+        e.outcome = outcome.toStdString();
+        e.summaryJson = QJsonDocument(summary).toJson(QJsonDocument::Compact).toStdString();
+        recorder.endTrial(e);
     };
     return hooks;
 }
