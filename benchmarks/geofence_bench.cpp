@@ -218,6 +218,9 @@ RunResult runOne(const Field& field, const std::string& fieldName, std::uint64_t
     wp.seed = seed;
     wp.trashCount = 0;
     wp.distractorCount = 0;
+    // The colour classifier runs here: the flat lawn it was tuned on (on photo grass it calls most
+    // lawn frames trash; docs/benchmarks.md "Simulated camera and camera rate").
+    wp.photoGrass = false;
     const sim::SimWorld world(field, wp);
     const double yaw0 = std::atan2(path[1].y - path[0].y, path[1].x - path[0].x);
     sim::SimRig rig(world, rp, path[0], yaw0 + between(-0.15, 0.15));

@@ -2,6 +2,113 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name></name>
+    <message>
+        <source>%1 cannot be negative (%2).</source>
+        <translation>%1 darf nicht negativ sein (%2).</translation>
+    </message>
+    <message>
+        <source>Enter how many items were placed on the field (at least 1).</source>
+        <translation>Eingeben, wie viele Objekte auf dem Feld ausgelegt wurden (mindestens 1).</translation>
+    </message>
+    <message>
+        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
+        <translation>Überfahren (%1) darf die ausgelegten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
+        <translation>Erkannt (%1) darf Überfahren (%2) nicht übersteigen: ein Objekt wird nur erkannt, wenn der Roboter darüber gefahren ist.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
+        <translation>Aufgesammelt von erkannten (%1) darf Erkannt (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
+        <translation>Eingesammelte Objekte (%1) dürfen die ausgelegten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
+        <translation>Aufgesammelt von erkannten (%1) darf die eingesammelten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Item %1: enter what it is (bottle, can, ...).</source>
+        <translation>Objekt %1: eingeben, was es ist (Flasche, Dose, ...).</translation>
+    </message>
+    <message>
+        <source>Item %1: give both latitude and longitude, or neither.</source>
+        <translation>Objekt %1: entweder Breite und Länge angeben oder keines von beiden.</translation>
+    </message>
+    <message>
+        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
+        <translation>Objekt %1: Breite %2 liegt außerhalb von -90..90 Grad.</translation>
+    </message>
+    <message>
+        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
+        <translation>Objekt %1: Länge %2 liegt außerhalb von -180..180 Grad.</translation>
+    </message>
+    <message>
+        <source>The item list has %1 items but %2 were placed.</source>
+        <translation>Die Objektliste enthält %1 Objekte, aber %2 wurden ausgelegt.</translation>
+    </message>
+    <message>
+        <source>The item list marks %1 collected but the count says %2.</source>
+        <translation>Die Objektliste markiert %1 als eingesammelt, aber die Zählung sagt %2.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min %3 s</source>
+        <translation>%1 h %2 min %3 s</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>per Not-Halt gestoppt</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>No ground truth: enter the operator&apos;s count below.</source>
+        <translation>Keine Ground Truth: unten die Zählung des Bedieners eingeben.</translation>
+    </message>
+    <message>
+        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
+        <translation>Zahlen, die am Ende des Versuchs aufgezeichnet wurden (die Ground Truth der Simulation oder die Zusammenfassung des Versuchs).</translation>
+    </message>
+    <message>
+        <source>Figures from the operator&apos;s count entered after the trial.</source>
+        <translation>Zahlen aus der nach dem Versuch eingegebenen Zählung des Bedieners.</translation>
+    </message>
+</context>
+<context>
     <name>DetectionOutcome</name>
     <message>
         <source>pending</source>
@@ -84,6 +191,103 @@
     <message>
         <source>%1: GML is read only here; save as GeoJSON, KML or OpenMower map.json.</source>
         <translation>%1: GML wird hier nur gelesen; als GeoJSON, KML oder OpenMower map.json speichern.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>A: the trial being replayed. B: select another trial in the table, then compare.</source>
+        <translation>A: der wiedergegebene Versuch. B: einen anderen Versuch in der Tabelle auswählen, dann vergleichen.</translation>
+    </message>
+    <message>
+        <source>Compare with the &amp;selected trial</source>
+        <translation>Mit dem &amp;ausgewählten Versuch vergleichen</translation>
+    </message>
+    <message>
+        <source>Show the replayed trial (A) beside the trial selected in the table (B)</source>
+        <translation>Den wiedergegebenen Versuch (A) neben dem in der Tabelle ausgewählten Versuch (B) anzeigen</translation>
+    </message>
+    <message>
+        <source>Open a trial first (double-click it in the table): it becomes A.</source>
+        <translation>Zuerst einen Versuch öffnen (in der Tabelle doppelklicken): er wird zu A.</translation>
+    </message>
+    <message>
+        <source>Select a different trial in the table: it becomes B.</source>
+        <translation>Einen anderen Versuch in der Tabelle auswählen: er wird zu B.</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Detections</source>
+        <translation>Erkennungen</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Kennzahlen</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+</context>
+<context>
+    <name>TimelineEvents</name>
+    <message>
+        <source>command</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <source>state change</source>
+        <translation>Zustandswechsel</translation>
+    </message>
+    <message>
+        <source>detection</source>
+        <translation>Erkennung</translation>
+    </message>
+    <message>
+        <source>pickup</source>
+        <translation>Aufsammeln</translation>
+    </message>
+    <message>
+        <source>link drop</source>
+        <translation>Verbindungsabbruch</translation>
+    </message>
+    <message>
+        <source>geofence hold</source>
+        <translation>Geofence-Halt</translation>
+    </message>
+    <message>
+        <source>message</source>
+        <translation>Meldung</translation>
+    </message>
+    <message>
+        <source>Command %1 (%2)</source>
+        <translation>Befehl %1 (%2)</translation>
+    </message>
+    <message>
+        <source>: acknowledged, result %1, %2 s</source>
+        <translation>: bestätigt, Ergebnis %1, %2 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>: no acknowledgement after %n resends</source>
+        <translation>
+            <numerusform>: keine Bestätigung nach %n Wiederholung</numerusform>
+            <numerusform>: keine Bestätigung nach %n Wiederholungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detection %1, p(trash) %2</source>
+        <translation>Erkennung %1, p(Müll) %2</translation>
+    </message>
+    <message>
+        <source>Pickup of detection %1: %2</source>
+        <translation>Aufsammeln von Erkennung %1: %2</translation>
+    </message>
+    <message>
+        <source>No telemetry for %1 s</source>
+        <translation>Keine Telemetrie für %1 s</translation>
     </message>
 </context>
 <context>
@@ -307,6 +511,34 @@
     <message>
         <source>The end of trial %1 could not be recorded: %2</source>
         <translation>Das Ende von Versuch %1 konnte nicht aufgezeichnet werden: %2</translation>
+    </message>
+    <message>
+        <source>in progress, %1 %</source>
+        <translation>läuft, %1 %</translation>
+    </message>
+    <message>
+        <source>not started: replaced by a new upload</source>
+        <translation>nicht gestartet: durch ein neues Hochladen ersetzt</translation>
+    </message>
+    <message>
+        <source>upload failed: %1</source>
+        <translation>Hochladen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>cycle done, an item in the bin</source>
+        <translation>Zyklus fertig, ein Objekt im Behälter</translation>
+    </message>
+    <message>
+        <source>cycle done, nothing picked</source>
+        <translation>Zyklus fertig, nichts aufgesammelt</translation>
+    </message>
+    <message>
+        <source>brush on</source>
+        <translation>Bürste an</translation>
+    </message>
+    <message>
+        <source>brush off</source>
+        <translation>Bürste aus</translation>
     </message>
 </context>
 <context>
@@ -595,6 +827,33 @@
     <message>
         <source>Demo running at %1x: you are in control (pause, e-stop, manual drive)</source>
         <translation>Demo läuft mit %1x: Sie haben die Kontrolle (Pause, Not-Halt, manuelles Fahren)</translation>
+    </message>
+    <message>
+        <source>station closed</source>
+        <translation>Station geschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::station::StationReview</name>
+    <message>
+        <source>&amp;Review trials...</source>
+        <translation>Versuche &amp;auswerten...</translation>
+    </message>
+    <message>
+        <source>Replay, compare, annotate and export the trials recorded in the station&apos;s database</source>
+        <translation>Die in der Datenbank der Station aufgezeichneten Versuche wiedergeben, vergleichen, kommentieren und exportieren</translation>
+    </message>
+    <message>
+        <source>Review trials</source>
+        <translation>Versuche auswerten</translation>
+    </message>
+    <message>
+        <source>The records database %1 could not be opened for review: %2</source>
+        <translation>Die Aufzeichnungsdatenbank %1 konnte nicht zur Auswertung geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>The trials could not be listed: %1</source>
+        <translation>Die Versuche konnten nicht aufgelistet werden: %1</translation>
     </message>
 </context>
 <context>
@@ -969,32 +1228,12 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
 <context>
     <name>parkbot::ui::live::StatusPanel</name>
     <message>
-        <source>GNSS fix: the robot drives its mission only with RTK fixed</source>
-        <translation>GNSS-Fix: der Roboter fährt seine Mission nur mit RTK Fixed</translation>
-    </message>
-    <message>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
         <source>The robot&apos;s mission state</source>
         <translation>Der Missionszustand des Roboters</translation>
-    </message>
-    <message>
-        <source>Correction age</source>
-        <translation>Korrekturalter</translation>
-    </message>
-    <message>
-        <source>Age of the RTK corrections the robot uses</source>
-        <translation>Alter der RTK-Korrekturen, die der Roboter verwendet</translation>
-    </message>
-    <message>
-        <source>Satellites</source>
-        <translation>Satelliten</translation>
-    </message>
-    <message>
-        <source>Satellites used in the fix</source>
-        <translation>Im Fix verwendete Satelliten</translation>
     </message>
     <message>
         <source>Accuracy</source>
@@ -1093,20 +1332,8 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>KEIN FIX</translation>
     </message>
     <message>
-        <source>Fix: %1</source>
-        <translation>Fix: %1</translation>
-    </message>
-    <message>
         <source> (armed)</source>
         <translation> (scharf)</translation>
-    </message>
-    <message>
-        <source>not reported</source>
-        <translation>nicht gemeldet</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 cm</source>
@@ -1163,6 +1390,35 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>✖ digests differ: robot %1, station %2</source>
         <translation>✖ Prüfsummen weichen ab: Roboter %1, Station %2</translation>
+    </message>
+    <message>
+        <source>GNSS fix: the robot drives its mission only with RTK fixed. Satellites used in the fix; age of the RTK corrections the receiver has</source>
+        <translation>GNSS-Fix: der Roboter fährt seine Mission nur mit RTK Fixed. Im Fix verwendete Satelliten; Alter der RTK-Korrekturen, die der Empfänger hat</translation>
+    </message>
+    <message>
+        <source>sats n/a</source>
+        <translation>Sat. k. A.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sats</source>
+        <translation>
+            <numerusform>%n Sat.</numerusform>
+            <numerusform>%n Sat.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>corr n/a</source>
+        <translation>Korr. k. A.</translation>
+    </message>
+    <message>
+        <source>corr %1 s</source>
+        <translation>Korr. %1 s</translation>
+    </message>
+    <message>
+        <source>%1
+%2 · %3</source>
+        <translation>%1
+%2 · %3</translation>
     </message>
 </context>
 <context>
@@ -2081,6 +2337,1426 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Plan warnings</source>
         <translation>Planwarnungen</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review</name>
+    <message>
+        <source>none</source>
+        <translation>kein Fix</translation>
+    </message>
+    <message>
+        <source>single</source>
+        <translation>Einzelpunkt</translation>
+    </message>
+    <message>
+        <source>DGPS</source>
+        <translation>DGPS</translation>
+    </message>
+    <message>
+        <source>RTK float</source>
+        <translation>RTK Float</translation>
+    </message>
+    <message>
+        <source>RTK fixed</source>
+        <translation>RTK Fixed</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::CompareTrialsWidget</name>
+    <message>
+        <source>same</source>
+        <translation>gleich</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>Was</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>B − A</source>
+        <translation>B − A</translation>
+    </message>
+    <message>
+        <source>Both trials&apos; facts and Table IV figures; the last column is B minus A</source>
+        <translation>Fakten beider Versuche und Zahlen aus Tabelle IV; die letzte Spalte ist B minus A</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Versuch</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Feld</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>Gestartet (UTC)</translation>
+    </message>
+    <message>
+        <source>Duration (robot time)</source>
+        <translation>Dauer (Roboterzeit)</translation>
+    </message>
+    <message>
+        <source>Recorded span</source>
+        <translation>Aufgezeichnete Zeitspanne</translation>
+    </message>
+    <message>
+        <source>Items placed</source>
+        <translation>Ausgelegte Objekte</translation>
+    </message>
+    <message>
+        <source>Navigation (driven over / items)</source>
+        <translation>Navigation (überfahren / Objekte)</translation>
+    </message>
+    <message>
+        <source>Detection (detected / driven over)</source>
+        <translation>Erkennung (erkannt / überfahren)</translation>
+    </message>
+    <message>
+        <source>Pickup (picked / detected)</source>
+        <translation>Aufsammeln (aufgesammelt / erkannt)</translation>
+    </message>
+    <message>
+        <source>Total (picked / items)</source>
+        <translation>Gesamt (aufgesammelt / Objekte)</translation>
+    </message>
+    <message>
+        <source>Removed outside the chain</source>
+        <translation>Außerhalb der Kette entfernt</translation>
+    </message>
+    <message>
+        <source>False detections</source>
+        <translation>Fehlerkennungen</translation>
+    </message>
+    <message>
+        <source>Distractors picked</source>
+        <translation>Aufgesammelte Störobjekte</translation>
+    </message>
+    <message>
+        <source>Detections recorded</source>
+        <translation>Aufgezeichnete Erkennungen</translation>
+    </message>
+    <message>
+        <source>Poses recorded</source>
+        <translation>Aufgezeichnete Posen</translation>
+    </message>
+    <message>
+        <source>Track length</source>
+        <translation>Spurlänge</translation>
+    </message>
+    <message>
+        <source>Mean speed over the span</source>
+        <translation>Mittlere Geschwindigkeit über die Zeitspanne</translation>
+    </message>
+    <message>
+        <source>Both tracks; click near track A to move the replay there</source>
+        <translation>Beide Spuren; nahe Spur A klicken, um die Wiedergabe dorthin zu setzen</translation>
+    </message>
+    <message>
+        <source>Track of trial A</source>
+        <translation>Spur von Versuch A</translation>
+    </message>
+    <message>
+        <source>Track of trial B</source>
+        <translation>Spur von Versuch B</translation>
+    </message>
+    <message>
+        <source>Choose two trials to compare</source>
+        <translation>Zwei Versuche zum Vergleichen wählen</translation>
+    </message>
+    <message>
+        <source>Cannot compare trials %1 and %2: %3</source>
+        <translation>Versuche %1 und %2 können nicht verglichen werden: %3</translation>
+    </message>
+    <message>
+        <source>none chosen</source>
+        <translation>keiner gewählt</translation>
+    </message>
+    <message>
+        <source>trial %1, %2, %3</source>
+        <translation>Versuch %1, %2, %3</translation>
+    </message>
+    <message>
+        <source>A: %1 &#x2003; B: %2</source>
+        <translation>A: %1 &#x2003; B: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;A&lt;/b&gt; &lt;span style=&apos;color:#1565c0&apos;&gt;━━&lt;/span&gt; thick blue line with a white edge, marker ● A: %1 (%2 points)&lt;br&gt;&lt;b&gt;B&lt;/b&gt; &lt;span style=&apos;color:#e67e00&apos;&gt;─▶─&lt;/span&gt; thin orange line with arrows, marker ■ B: %3 (%4 points)</source>
+        <translation>&lt;b&gt;A&lt;/b&gt; &lt;span style=&apos;color:#1565c0&apos;&gt;━━&lt;/span&gt; dicke blaue Linie mit weißem Rand, Markierung ● A: %1 (%2 Punkte)&lt;br&gt;&lt;b&gt;B&lt;/b&gt; &lt;span style=&apos;color:#e67e00&apos;&gt;─▶─&lt;/span&gt; dünne orange Linie mit Pfeilen, Markierung ■ B: %3 (%4 Punkte)</translation>
+    </message>
+    <message>
+        <source>differs</source>
+        <translation>weicht ab</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>no truth</source>
+        <translation>keine Ground Truth</translation>
+    </message>
+    <message>
+        <source> points</source>
+        <translation> Punkte</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::DetectionsReviewList</name>
+    <message>
+        <source>no pickup reported</source>
+        <translation>kein Aufsammeln gemeldet</translation>
+    </message>
+    <message>
+        <source>picked</source>
+        <translation>aufgesammelt</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>verfehlt</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>too large</source>
+        <translation>zu groß</translation>
+    </message>
+    <message>
+        <source>%1° %2, %3° %4</source>
+        <translation>%1° %2, %3° %4</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation>O</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>W</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>p(trash)</source>
+        <translation>p(Müll)</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Detections with the camera&apos;s image; click one (or press Enter) to go to its time</source>
+        <translation>Erkennungen mit dem Kamerabild; eine anklicken (oder Enter drücken), um zu ihrem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Kein Versuch geöffnet</translation>
+    </message>
+    <message>
+        <source>Cannot show the detections of trial %1: %2</source>
+        <translation>Die Erkennungen von Versuch %1 können nicht angezeigt werden: %2</translation>
+    </message>
+    <message>
+        <source>Camera image %1 × %2 px</source>
+        <translation>Kamerabild %1 × %2 px</translation>
+    </message>
+    <message>
+        <source>no image</source>
+        <translation>kein Bild</translation>
+    </message>
+    <message>
+        <source>image unreadable</source>
+        <translation>Bild unlesbar</translation>
+    </message>
+    <message>
+        <source>No thumbnail arrived for this detection</source>
+        <translation>Für diese Erkennung ist kein Vorschaubild angekommen</translation>
+    </message>
+    <message>
+        <source>The thumbnail&apos;s %1 bytes are not an image Qt can read</source>
+        <translation>Die %1 Bytes des Vorschaubilds sind kein Bild, das Qt lesen kann</translation>
+    </message>
+    <message>
+        <source>Pickup reported at %1 s</source>
+        <translation>Aufsammeln gemeldet bei %1 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n detection(s)</source>
+        <translation>
+            <numerusform>%n Erkennung</numerusform>
+            <numerusform>%n Erkennungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 picked, %2 not picked, %3 without a pickup report</source>
+        <translation>%1 aufgesammelt, %2 nicht aufgesammelt, %3 ohne Aufsammelmeldung</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReplayController</name>
+    <message>
+        <source>Trial %1 is not in the records database (deleted?)</source>
+        <translation>Versuch %1 ist nicht in der Aufzeichnungsdatenbank (gelöscht?)</translation>
+    </message>
+    <message>
+        <source>Trial %1 has no recorded rows to replay</source>
+        <translation>Versuch %1 hat keine aufgezeichneten Zeilen zum Wiedergeben</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <source>the field of trial %1</source>
+        <translation>das Feld von Versuch %1</translation>
+    </message>
+    <message>
+        <source>No field was recorded with this trial.</source>
+        <translation>Mit diesem Versuch wurde kein Feld aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Could not open trial %1 for replay: %2</source>
+        <translation>Versuch %1 konnte nicht zur Wiedergabe geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>Replay of trial %1 could not read the pose at this time: %2</source>
+        <translation>Die Wiedergabe von Versuch %1 konnte die Pose zu diesem Zeitpunkt nicht lesen: %2</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewCompareMarkers</name>
+    <message>
+        <source>Compared trials at the replay&apos;s time</source>
+        <translation>Verglichene Versuche zum Zeitpunkt der Wiedergabe</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <comment>trial A on the comparison map</comment>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <comment>trial B on the comparison map</comment>
+        <translation>B</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewFiguresText</name>
+    <message>
+        <source>Items placed</source>
+        <translation>Ausgelegte Objekte</translation>
+    </message>
+    <message>
+        <source>Items collected</source>
+        <translation>Eingesammelte Objekte</translation>
+    </message>
+    <message>
+        <source>Driven over</source>
+        <translation>Überfahren</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Erkannt</translation>
+    </message>
+    <message>
+        <source>Picked of detected</source>
+        <translation>Aufgesammelt von erkannten</translation>
+    </message>
+    <message>
+        <source>False detections</source>
+        <translation>Fehlerkennungen</translation>
+    </message>
+    <message>
+        <source>Distractors picked</source>
+        <translation>Aufgesammelte Störobjekte</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewPlotsPanel</name>
+    <message>
+        <source>No trial open</source>
+        <translation>Kein Versuch geöffnet</translation>
+    </message>
+    <message>
+        <source>Whole trial</source>
+        <translation>Ganzer Versuch</translation>
+    </message>
+    <message>
+        <source>Show the whole trial again (the mouse wheel over a chart zooms all charts)</source>
+        <translation>Den ganzen Versuch wieder anzeigen (das Mausrad über einem Diagramm zoomt alle Diagramme)</translation>
+    </message>
+    <message>
+        <source>The values at the replay&apos;s time (the black line on every chart)</source>
+        <translation>Die Werte zum Zeitpunkt der Wiedergabe (die schwarze Linie in jedem Diagramm)</translation>
+    </message>
+    <message>
+        <source>%.0f s</source>
+        <comment>time axis labels: seconds since the start</comment>
+        <translation>%.0f s</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s speed over ground; click to go to that time</source>
+        <translation>Die Geschwindigkeit des Roboters über Grund; klicken, um zu diesem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>━ speed over ground (m/s)</source>
+        <translation>━ Geschwindigkeit über Grund (m/s)</translation>
+    </message>
+    <message>
+        <source>GNSS fix type and horizontal accuracy; click to go to that time</source>
+        <translation>GNSS-Fix-Typ und horizontale Genauigkeit; klicken, um zu diesem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>accuracy (m)</source>
+        <translation>Genauigkeit (m)</translation>
+    </message>
+    <message>
+        <source>GNSS fix</source>
+        <translation>GNSS-Fix</translation>
+    </message>
+    <message>
+        <source>━ fix type (thick step, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
+        <translation>━ Fix-Typ (dicke Stufe, links) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontale Genauigkeit (gestrichelt, rechts, Meter, logarithmisch)</translation>
+    </message>
+    <message>
+        <source>Distance from the planned lane; click to go to that time</source>
+        <translation>Abstand von der geplanten Bahn; klicken, um zu diesem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Cross-track error</source>
+        <translation>Querabweichung</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1565c0&apos;&gt;━&lt;/span&gt; distance from the planned lane (m, + right of it)</source>
+        <translation>&lt;span style=&apos;color:#1565c0&apos;&gt;━&lt;/span&gt; Abstand von der geplanten Bahn (m, + rechts davon)</translation>
+    </message>
+    <message>
+        <source>Each frame&apos;s p(trash), the moving average, the thresholds and the pickup triggers; click to go to that time</source>
+        <translation>p(Müll) jedes Frames, der gleitende Mittelwert, die Schwellen und die Aufsammel-Auslöser; klicken, um zu diesem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>p(trash)</source>
+        <translation>p(Müll)</translation>
+    </message>
+    <message>
+        <source>Link loss and command round-trip times; click to go to that time</source>
+        <translation>Verbindungsverlust und Befehlsumlaufzeiten; klicken, um zu diesem Zeitpunkt zu gehen</translation>
+    </message>
+    <message>
+        <source>loss (%)</source>
+        <translation>Verlust (%)</translation>
+    </message>
+    <message>
+        <source>round trip (ms)</source>
+        <translation>Umlaufzeit (ms)</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;━&lt;/span&gt; frames lost (%, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;●&lt;/span&gt; command round trip: sent to acknowledged (ms, right)</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;━&lt;/span&gt; verlorene Frames (%, links) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;●&lt;/span&gt; Befehlsumlaufzeit: gesendet bis bestätigt (ms, rechts)</translation>
+    </message>
+    <message>
+        <source>Cannot show the plots of trial %1: %2</source>
+        <translation>Die Diagramme von Versuch %1 können nicht angezeigt werden: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 – %2, %3 since the first record</source>
+        <translation>Versuch %1 – %2, %3 seit dem ersten Datensatz</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1565c0&apos;&gt;─&lt;/span&gt; per frame (thin) &amp;nbsp; ━ moving average of %1 (thick) &amp;nbsp; &lt;span style=&apos;color:#b33c00&apos;&gt;╌&lt;/span&gt; %2 frame is trash (dashed) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;‒·&lt;/span&gt; %3 pickup starts (dash-dot) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;▲&lt;/span&gt; pickup trigger (detection)%4</source>
+        <translation>&lt;span style=&apos;color:#1565c0&apos;&gt;─&lt;/span&gt; pro Frame (dünn) &amp;nbsp; ━ gleitender Mittelwert über %1 (dick) &amp;nbsp; &lt;span style=&apos;color:#b33c00&apos;&gt;╌&lt;/span&gt; %2 Frame ist Müll (gestrichelt) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;‒·&lt;/span&gt; %3 Aufsammeln beginnt (Strich-Punkt) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;▲&lt;/span&gt; Aufsammel-Auslöser (Erkennung)%4</translation>
+    </message>
+    <message>
+        <source> – thresholds not recorded: the paper&apos;s shown</source>
+        <translation> – Schwellen nicht aufgezeichnet: die aus dem Paper werden gezeigt</translation>
+    </message>
+    <message>
+        <source>%1 frame is trash</source>
+        <translation>%1 Frame ist Müll</translation>
+    </message>
+    <message>
+        <source>%1 pickup starts</source>
+        <translation>%1 Aufsammeln beginnt</translation>
+    </message>
+    <message>
+        <source>No positions recorded</source>
+        <translation>Keine Positionen aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>No fix type recorded (no GPS_RAW_INT)</source>
+        <translation>Kein Fix-Typ aufgezeichnet (kein GPS_RAW_INT)</translation>
+    </message>
+    <message>
+        <source>No cross-track error recorded (no NAV_CONTROLLER_OUTPUT)</source>
+        <translation>Keine Querabweichung aufgezeichnet (kein NAV_CONTROLLER_OUTPUT)</translation>
+    </message>
+    <message>
+        <source>No camera frames classified</source>
+        <translation>Keine Kamera-Frames klassifiziert</translation>
+    </message>
+    <message>
+        <source>No link statistics recorded</source>
+        <translation>Keine Verbindungsstatistik aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Showing %1–%2 s</source>
+        <translation>Anzeige %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Open a trial to see its plots.</source>
+        <translation>Einen Versuch öffnen, um seine Diagramme zu sehen.</translation>
+    </message>
+    <message>
+        <source>At %1 s</source>
+        <translation>Bei %1 s</translation>
+    </message>
+    <message>
+        <source>speed %1 m/s</source>
+        <translation>Geschwindigkeit %1 m/s</translation>
+    </message>
+    <message>
+        <source>fix %1, accuracy %2 m</source>
+        <translation>Fix %1, Genauigkeit %2 m</translation>
+    </message>
+    <message>
+        <source>cross-track %1 m</source>
+        <translation>Querabweichung %1 m</translation>
+    </message>
+    <message>
+        <source>p(trash) %1, average %2</source>
+        <translation>p(Müll) %1, Mittelwert %2</translation>
+    </message>
+    <message>
+        <source>loss %1 %</source>
+        <translation>Verlust %1 %</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewTruthEditor</name>
+    <message>
+        <source>Ground truth (the operator&apos;s count after the trial)</source>
+        <translation>Ground Truth (die Zählung des Bedieners nach dem Versuch)</translation>
+    </message>
+    <message>
+        <source>Litter items placed on (or found in) the field before the trial</source>
+        <translation>Müllobjekte, die vor dem Versuch auf dem Feld ausgelegt (oder dort gefunden) wurden</translation>
+    </message>
+    <message>
+        <source>Items the robot&apos;s camera patch passed over (any part of them)</source>
+        <translation>Objekte, über die die Kamerafläche des Roboters gefahren ist (mit irgendeinem Teil)</translation>
+    </message>
+    <message>
+        <source>Of those driven over, items the robot detected</source>
+        <translation>Von den überfahrenen die Objekte, die der Roboter erkannt hat</translation>
+    </message>
+    <message>
+        <source>Of those detected, items the rake picked up</source>
+        <translation>Von den erkannten die Objekte, die der Rechen aufgesammelt hat</translation>
+    </message>
+    <message>
+        <source>Items gone from the field after the trial, however they were removed</source>
+        <translation>Objekte, die nach dem Versuch vom Feld verschwunden sind, egal wie sie entfernt wurden</translation>
+    </message>
+    <message>
+        <source>Detections where there was no litter</source>
+        <translation>Erkennungen, wo kein Müll war</translation>
+    </message>
+    <message>
+        <source>Things that are not litter (leaves, stones) the rake picked up</source>
+        <translation>Dinge, die kein Müll sind (Blätter, Steine), die der Rechen aufgesammelt hat</translation>
+    </message>
+    <message>
+        <source>Items placed:</source>
+        <translation>Ausgelegte Objekte:</translation>
+    </message>
+    <message>
+        <source>Driven over:</source>
+        <translation>Überfahren:</translation>
+    </message>
+    <message>
+        <source>Detected (of driven over):</source>
+        <translation>Erkannt (von überfahrenen):</translation>
+    </message>
+    <message>
+        <source>Picked (of detected):</source>
+        <translation>Aufgesammelt (von erkannten):</translation>
+    </message>
+    <message>
+        <source>Items collected in all:</source>
+        <translation>Insgesamt eingesammelte Objekte:</translation>
+    </message>
+    <message>
+        <source>False detections:</source>
+        <translation>Fehlerkennungen:</translation>
+    </message>
+    <message>
+        <source>Distractors picked:</source>
+        <translation>Aufgesammelte Störobjekte:</translation>
+    </message>
+    <message>
+        <source>Items one by one (optional; position in decimal degrees):</source>
+        <translation>Objekte einzeln (optional; Position in Dezimalgrad):</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Collected</source>
+        <translation>Eingesammelt</translation>
+    </message>
+    <message>
+        <source>One row per item: what it is, where it lay (optional) and whether it was collected</source>
+        <translation>Eine Zeile pro Objekt: was es ist, wo es lag (optional) und ob es eingesammelt wurde</translation>
+    </message>
+    <message>
+        <source>&amp;Add item</source>
+        <translation>Objekt &amp;hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add a row for one more item</source>
+        <translation>Eine Zeile für ein weiteres Objekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>&amp;Remove item</source>
+        <translation>Objekt &amp;entfernen</translation>
+    </message>
+    <message>
+        <source>Remove the selected item&apos;s row</source>
+        <translation>Die Zeile des ausgewählten Objekts entfernen</translation>
+    </message>
+    <message>
+        <source>&amp;Save ground truth</source>
+        <translation>Ground Truth &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Write this count to the trial (it replaces an earlier count by the operator)</source>
+        <translation>Diese Zählung in den Versuch schreiben (sie ersetzt eine frühere Zählung des Bedieners)</translation>
+    </message>
+    <message>
+        <source>Item %1: %2 “%3” is not a number.</source>
+        <translation>Objekt %1: %2 „%3“ ist keine Zahl.</translation>
+    </message>
+    <message>
+        <source>latitude</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>longitude</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Cannot save yet:</source>
+        <translation>Noch nicht speicherbar:</translation>
+    </message>
+    <message>
+        <source>bottle</source>
+        <translation>Flasche</translation>
+    </message>
+    <message>
+        <source>collected</source>
+        <translation>eingesammelt</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewWindow</name>
+    <message>
+        <source>Parkbot — review trials</source>
+        <translation>Parkbot — Versuche auswerten</translation>
+    </message>
+    <message>
+        <source>Double-click a trial or press Enter to replay it</source>
+        <translation>Einen Versuch doppelklicken oder Enter drücken, um ihn wiederzugeben</translation>
+    </message>
+    <message>
+        <source>No trial open: pick one in the table and press Enter</source>
+        <translation>Kein Versuch geöffnet: einen in der Tabelle auswählen und Enter drücken</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>Wiedergabe abspielen oder pausieren (Leertaste)</translation>
+    </message>
+    <message>
+        <source>❚❚ Pause</source>
+        <translation>❚❚ Pause</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Replay speed: 0.1x to 50x real time</source>
+        <translation>Wiedergabegeschwindigkeit: 0,1x bis 50x Echtzeit</translation>
+    </message>
+    <message>
+        <source>%1x</source>
+        <translation>%1x</translation>
+    </message>
+    <message>
+        <source>Replay time since the trial&apos;s start / the trial&apos;s length</source>
+        <translation>Wiedergabezeit seit dem Start des Versuchs / Länge des Versuchs</translation>
+    </message>
+    <message>
+        <source>The local time of day at the replay time</source>
+        <translation>Die lokale Uhrzeit zum Zeitpunkt der Wiedergabe</translation>
+    </message>
+    <message>
+        <source>at %1</source>
+        <translation>um %1</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Gehe zu</translation>
+    </message>
+    <message>
+        <source>h:mm:ss</source>
+        <translation>h:mm:ss</translation>
+    </message>
+    <message>
+        <source>Time since the trial&apos;s start (h:mm:ss, m:ss or seconds); Enter jumps there</source>
+        <translation>Zeit seit dem Start des Versuchs (h:mm:ss, m:ss oder Sekunden); Enter springt dorthin</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Auswertung</translation>
+    </message>
+    <message>
+        <source>&amp;Trial</source>
+        <translation>&amp;Versuch</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>Ö&amp;ffnen</translation>
+    </message>
+    <message>
+        <source>Replay the trial selected in the table (Enter)</source>
+        <translation>Den in der Tabelle ausgewählten Versuch wiedergeben (Enter)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Read the list of trials again (F5)</source>
+        <translation>Die Liste der Versuche neu lesen (F5)</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>MAVLink telemetry log (QGroundControl, Mission Planner): every frame both ways</source>
+        <translation>MAVLink-Telemetrielog (QGroundControl, Mission Planner): jeder Frame in beide Richtungen</translation>
+    </message>
+    <message>
+        <source>A folder of CSV files, one per table, time first (PlotJuggler)</source>
+        <translation>Ein Ordner mit CSV-Dateien, eine pro Tabelle, Zeit zuerst (PlotJuggler)</translation>
+    </message>
+    <message>
+        <source>The track, detections and pickups as GeoJSON (QGIS, geojson.io)</source>
+        <translation>Die Spur, Erkennungen und Aufsammelvorgänge als GeoJSON (QGIS, geojson.io)</translation>
+    </message>
+    <message>
+        <source>An MCAP file with pose, classification, detection and event channels (Foxglove, Lichtblick)</source>
+        <translation>Eine MCAP-Datei mit Kanälen für Pose, Klassifikation, Erkennung und Ereignisse (Foxglove, Lichtblick)</translation>
+    </message>
+    <message>
+        <source>Export as &amp;tlog...</source>
+        <translation>Als &amp;tlog exportieren...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;CSV...</source>
+        <translation>Als &amp;CSV exportieren...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;GeoJSON...</source>
+        <translation>Als &amp;GeoJSON exportieren...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;MCAP...</source>
+        <translation>Als &amp;MCAP exportieren...</translation>
+    </message>
+    <message>
+        <source>&amp;Delete...</source>
+        <translation>&amp;Löschen...</translation>
+    </message>
+    <message>
+        <source>Delete the trial and everything recorded with it, after a confirmation</source>
+        <translation>Den Versuch und alles, was mit ihm aufgezeichnet wurde, nach einer Bestätigung löschen</translation>
+    </message>
+    <message>
+        <source>&amp;Save notes</source>
+        <translation>Notizen s&amp;peichern</translation>
+    </message>
+    <message>
+        <source>Save the notes in the records database (Ctrl+S)</source>
+        <translation>Die Notizen in der Aufzeichnungsdatenbank speichern (Strg+S)</translation>
+    </message>
+    <message>
+        <source>&amp;Notes</source>
+        <translation>&amp;Notizen</translation>
+    </message>
+    <message>
+        <source>Show and edit the trial&apos;s notes</source>
+        <translation>Die Notizen des Versuchs anzeigen und bearbeiten</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <source>Export the opened trial as tlog, CSV, GeoJSON or MCAP</source>
+        <translation>Den geöffneten Versuch als tlog, CSV, GeoJSON oder MCAP exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>Close the review window</source>
+        <translation>Das Auswertungsfenster schließen</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Bedienfelder</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Notes on this trial: weather, lawn, what went wrong...</source>
+        <translation>Notizen zu diesem Versuch: Wetter, Rasen, was schiefging...</translation>
+    </message>
+    <message>
+        <source>The opened trial&apos;s notes, saved in the records database (Ctrl+S)</source>
+        <translation>Die Notizen des geöffneten Versuchs, gespeichert in der Aufzeichnungsdatenbank (Strg+S)</translation>
+    </message>
+    <message>
+        <source>Save notes</source>
+        <translation>Notizen speichern</translation>
+    </message>
+    <message>
+        <source>Could not read the list of trials: %1</source>
+        <translation>Die Liste der Versuche konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trials</source>
+        <translation>
+            <numerusform>%n Versuch</numerusform>
+            <numerusform>%n Versuche</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a trial in the table first</source>
+        <translation>Zuerst einen Versuch in der Tabelle auswählen</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Kein Versuch geöffnet</translation>
+    </message>
+    <message>
+        <source>Trial %1 · %2 · %3 · %4 · started %5</source>
+        <translation>Versuch %1 · %2 · %3 · %4 · gestartet %5</translation>
+    </message>
+    <message>
+        <source>(no field)</source>
+        <translation>(kein Feld)</translation>
+    </message>
+    <message>
+        <source>(unknown robot)</source>
+        <translation>(unbekannter Roboter)</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>▶ Play</source>
+        <translation>▶ Abspielen</translation>
+    </message>
+    <message>
+        <source>Review trials</source>
+        <translation>Versuche auswerten</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a time: type h:mm:ss, m:ss or seconds since the start</source>
+        <translation>&apos;%1&apos; ist keine Zeit: h:mm:ss, m:ss oder Sekunden seit dem Start eingeben</translation>
+    </message>
+    <message>
+        <source>Folder for the CSV files of trial %1</source>
+        <translation>Ordner für die CSV-Dateien von Versuch %1</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as tlog</source>
+        <translation>Versuch %1 als tlog exportieren</translation>
+    </message>
+    <message>
+        <source>Telemetry logs (*.tlog)</source>
+        <translation>Telemetrielogs (*.tlog)</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as GeoJSON</source>
+        <translation>Versuch %1 als GeoJSON exportieren</translation>
+    </message>
+    <message>
+        <source>GeoJSON (*.geojson *.json)</source>
+        <translation>GeoJSON (*.geojson *.json)</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as MCAP</source>
+        <translation>Versuch %1 als MCAP exportieren</translation>
+    </message>
+    <message>
+        <source>MCAP (*.mcap)</source>
+        <translation>MCAP (*.mcap)</translation>
+    </message>
+    <message>
+        <source>Open a trial before exporting it</source>
+        <translation>Einen Versuch vor dem Exportieren öffnen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Trial %1 exported as %2 to %3 (%n rows)</source>
+        <translation>
+            <numerusform>Versuch %1 als %2 nach %3 exportiert (%n Zeile)</numerusform>
+            <numerusform>Versuch %1 als %2 nach %3 exportiert (%n Zeilen)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export of trial %1 failed: %2</source>
+        <translation>Export von Versuch %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>Could not read trial %1: %2</source>
+        <translation>Versuch %1 konnte nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 is still being recorded; it can be deleted once it has ended.</source>
+        <translation>Versuch %1 wird noch aufgezeichnet; er kann gelöscht werden, sobald er beendet ist.</translation>
+    </message>
+    <message>
+        <source>Delete trial %1?</source>
+        <translation>Versuch %1 löschen?</translation>
+    </message>
+    <message>
+        <source>Delete trial %1 (%2, %3, started %4 UTC) and everything recorded with it?
+
+This cannot be undone; export it first to keep a copy.</source>
+        <translation>Versuch %1 (%2, %3, gestartet %4 UTC) und alles, was mit ihm aufgezeichnet wurde, löschen?
+
+Dies kann nicht rückgängig gemacht werden; zuerst exportieren, um eine Kopie zu behalten.</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Could not delete trial %1: %2</source>
+        <translation>Versuch %1 konnte nicht gelöscht werden: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 deleted</source>
+        <translation>Versuch %1 gelöscht</translation>
+    </message>
+    <message>
+        <source>Could not save the notes of trial %1: %2</source>
+        <translation>Die Notizen von Versuch %1 konnten nicht gespeichert werden: %2</translation>
+    </message>
+    <message>
+        <source>Notes of trial %1 saved</source>
+        <translation>Notizen von Versuch %1 gespeichert</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TimelineWidget</name>
+    <message>
+        <source>Replay timeline</source>
+        <translation>Wiedergabe-Zeitleiste</translation>
+    </message>
+    <message>
+        <source>Click or drag to seek; click an event marker to jump to it.
+Space: play or pause · Left/Right: 1 s · Shift+Left/Right: 10 s · Home/End</source>
+        <translation>Klicken oder ziehen zum Springen; eine Ereignismarke anklicken, um zu ihr zu springen.
+Leertaste: abspielen oder pausieren · Links/Rechts: 1 s · Umschalt+Links/Rechts: 10 s · Pos1/Ende</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Kein Versuch geöffnet</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>... and %n more</source>
+        <translation>
+            <numerusform>... und %n weiteres</numerusform>
+            <numerusform>... und %n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 — click to go there</source>
+        <translation>%1 — klicken, um dorthin zu gehen</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialFiguresWidget</name>
+    <message>
+        <source>Table IV figures</source>
+        <translation>Zahlen aus Tabelle IV</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Counted</source>
+        <translation>Gezählt</translation>
+    </message>
+    <message>
+        <source>n/N</source>
+        <translation>n/N</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s figures; they nest: driven over ⊇ detected ⊇ picked</source>
+        <translation>Die Zahlen aus dem Paper; sie sind verschachtelt: überfahren ⊇ erkannt ⊇ aufgesammelt</translation>
+    </message>
+    <message>
+        <source>Navigation</source>
+        <translation>Navigation</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Erkennung</translation>
+    </message>
+    <message>
+        <source>Pickup</source>
+        <translation>Aufsammeln</translation>
+    </message>
+    <message>
+        <source>Total</source>
+        <translation>Gesamt</translation>
+    </message>
+    <message>
+        <source>driven over / items</source>
+        <translation>überfahren / Objekte</translation>
+    </message>
+    <message>
+        <source>detected / driven over</source>
+        <translation>erkannt / überfahren</translation>
+    </message>
+    <message>
+        <source>picked / detected</source>
+        <translation>aufgesammelt / erkannt</translation>
+    </message>
+    <message>
+        <source>picked / items</source>
+        <translation>aufgesammelt / Objekte</translation>
+    </message>
+    <message>
+        <source>Also:</source>
+        <translation>Außerdem:</translation>
+    </message>
+    <message>
+        <source>Truth:</source>
+        <translation>Ground Truth:</translation>
+    </message>
+    <message>
+        <source>So far:</source>
+        <translation>Bisher:</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Versuch</translation>
+    </message>
+    <message>
+        <source>Outcome:</source>
+        <translation>Ergebnis:</translation>
+    </message>
+    <message>
+        <source>Duration:</source>
+        <translation>Dauer:</translation>
+    </message>
+    <message>
+        <source>Field:</source>
+        <translation>Feld:</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Roboter:</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>Bediener:</translation>
+    </message>
+    <message>
+        <source>Started (UTC):</source>
+        <translation>Gestartet (UTC):</translation>
+    </message>
+    <message>
+        <source>Ended (UTC):</source>
+        <translation>Beendet (UTC):</translation>
+    </message>
+    <message>
+        <source>Software:</source>
+        <translation>Software:</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Modell:</translation>
+    </message>
+    <message>
+        <source>Thresholds:</source>
+        <translation>Schwellen:</translation>
+    </message>
+    <message>
+        <source>Go to the start</source>
+        <translation>Zum Anfang</translation>
+    </message>
+    <message>
+        <source>Move the replay to the trial&apos;s first record</source>
+        <translation>Die Wiedergabe auf den ersten Datensatz des Versuchs setzen</translation>
+    </message>
+    <message>
+        <source>Go to the end</source>
+        <translation>Zum Ende</translation>
+    </message>
+    <message>
+        <source>Move the replay to the trial&apos;s last record</source>
+        <translation>Die Wiedergabe auf den letzten Datensatz des Versuchs setzen</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>The operator&apos;s notes on this trial (weather, grass, what went wrong)</source>
+        <translation>Die Notizen des Bedieners zu diesem Versuch (Wetter, Gras, was schiefging)</translation>
+    </message>
+    <message>
+        <source>Save &amp;notes</source>
+        <translation>&amp;Notizen speichern</translation>
+    </message>
+    <message>
+        <source>Write the notes to the trial</source>
+        <translation>Die Notizen in den Versuch schreiben</translation>
+    </message>
+    <message>
+        <source>Open a trial to edit its ground truth and notes.</source>
+        <translation>Einen Versuch öffnen, um seine Ground Truth und Notizen zu bearbeiten.</translation>
+    </message>
+    <message>
+        <source>The records database is open read-only here: ground truth and notes cannot be saved.</source>
+        <translation>Die Aufzeichnungsdatenbank ist hier nur lesbar geöffnet: Ground Truth und Notizen können nicht gespeichert werden.</translation>
+    </message>
+    <message>
+        <source>Cannot show trial %1: %2</source>
+        <translation>Versuch %1 kann nicht angezeigt werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 robot time (armed to end); %2 recorded</source>
+        <translation>%1 Roboterzeit (scharfgeschaltet bis Ende); %2 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1 (version id %2)</source>
+        <translation>%1 (Versions-ID %2)</translation>
+    </message>
+    <message>
+        <source>still recording</source>
+        <translation>wird noch aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1 removed outside the chain (not in total) · %2 false detections · %3 distractors picked</source>
+        <translation>%1 außerhalb der Kette entfernt (nicht in Gesamt) · %2 Fehlerkennungen · %3 aufgesammelte Störobjekte</translation>
+    </message>
+    <message>
+        <source>at %1 s: %2 of %3 detections, %4 of %5 pickups</source>
+        <translation>bei %1 s: %2 von %3 Erkennungen, %4 von %5 Aufsammelvorgängen</translation>
+    </message>
+    <message>
+        <source>The notes were not saved: %1</source>
+        <translation>Die Notizen wurden nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>✔ Notes saved at %1</source>
+        <translation>✔ Notizen gespeichert um %1</translation>
+    </message>
+    <message>
+        <source>The ground truth was not saved: %1</source>
+        <translation>Die Ground Truth wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Ground truth saved at %1; the figures above use it.</source>
+        <translation>Ground Truth gespeichert um %1; die Zahlen oben verwenden sie.</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialsFilterBar</name>
+    <message>
+        <source>Show only the trials on this field</source>
+        <translation>Nur die Versuche auf diesem Feld anzeigen</translation>
+    </message>
+    <message>
+        <source>Show only the trials of this robot</source>
+        <translation>Nur die Versuche dieses Roboters anzeigen</translation>
+    </message>
+    <message>
+        <source>Show only the trials that ended this way</source>
+        <translation>Nur die Versuche anzeigen, die so geendet haben</translation>
+    </message>
+    <message>
+        <source>Any outcome</source>
+        <translation>Jedes Ergebnis</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>Only trials started on or after this day (local time)</source>
+        <translation>Nur Versuche, die an oder nach diesem Tag gestartet wurden (Ortszeit)</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <source>Only trials started on or before this day (local time)</source>
+        <translation>Nur Versuche, die an oder vor diesem Tag gestartet wurden (Ortszeit)</translation>
+    </message>
+    <message>
+        <source>Clear filters</source>
+        <translation>Filter zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Show every trial again</source>
+        <translation>Wieder alle Versuche anzeigen</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Feld</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Any field</source>
+        <translation>Jedes Feld</translation>
+    </message>
+    <message>
+        <source>Any robot</source>
+        <translation>Jeder Roboter</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialsTableModel</name>
+    <message>
+        <source>recording</source>
+        <translation>wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>per Not-Halt gestoppt</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>(no field)</source>
+        <translation>(kein Feld)</translation>
+    </message>
+    <message>
+        <source>(unknown)</source>
+        <translation>(unbekannt)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items driven over</source>
+        <translation>%1 von %2 Objekten überfahren</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items driven over were detected</source>
+        <translation>%1 von %2 überfahrenen Objekten wurden erkannt</translation>
+    </message>
+    <message>
+        <source>%1 of %2 detected items were picked</source>
+        <translation>%1 von %2 erkannten Objekten wurden aufgesammelt</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items picked; %3 removed outside the chain</source>
+        <translation>%1 von %2 Objekten aufgesammelt; %3 außerhalb der Kette entfernt</translation>
+    </message>
+    <message>
+        <source>Started %1 UTC</source>
+        <translation>Gestartet %1 UTC</translation>
+    </message>
+    <message>
+        <source>No ground truth recorded for this trial</source>
+        <translation>Für diesen Versuch ist keine Ground Truth aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Feld</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Gestartet</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Nav.</source>
+        <translation>Nav.</translation>
+    </message>
+    <message>
+        <source>Det.</source>
+        <translation>Erk.</translation>
+    </message>
+    <message>
+        <source>Pick</source>
+        <translation>Aufs.</translation>
+    </message>
+    <message>
+        <source>Total</source>
+        <translation>Gesamt</translation>
+    </message>
+    <message>
+        <source>Local time the trial started</source>
+        <translation>Ortszeit, zu der der Versuch gestartet wurde</translation>
+    </message>
+    <message>
+        <source>Robot time from arming to the end (h:mm:ss)</source>
+        <translation>Roboterzeit vom Scharfschalten bis zum Ende (h:mm:ss)</translation>
+    </message>
+    <message>
+        <source>Table IV navigation: items driven over of items placed</source>
+        <translation>Tabelle IV Navigation: überfahrene Objekte von ausgelegten Objekten</translation>
+    </message>
+    <message>
+        <source>Table IV detection: items detected of items driven over</source>
+        <translation>Tabelle IV Erkennung: erkannte Objekte von überfahrenen Objekten</translation>
+    </message>
+    <message>
+        <source>Table IV pickup: items picked of items detected</source>
+        <translation>Tabelle IV Aufsammeln: aufgesammelte Objekte von erkannten Objekten</translation>
+    </message>
+    <message>
+        <source>Table IV: items picked of items placed</source>
+        <translation>Tabelle IV: aufgesammelte Objekte von ausgelegten Objekten</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,113 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
+    <name></name>
+    <message>
+        <source>%1 cannot be negative (%2).</source>
+        <translation>%1 no puede ser negativo (%2).</translation>
+    </message>
+    <message>
+        <source>Enter how many items were placed on the field (at least 1).</source>
+        <translation>Introduzca cuántos objetos se colocaron en el campo (al menos 1).</translation>
+    </message>
+    <message>
+        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
+        <translation>Los objetos pasados por encima (%1) no pueden superar los colocados (%2).</translation>
+    </message>
+    <message>
+        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
+        <translation>Los detectados (%1) no pueden superar los pasados por encima (%2): un objeto solo se detecta si el robot pasó por encima de él.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
+        <translation>Los recogidos de los detectados (%1) no pueden superar los detectados (%2).</translation>
+    </message>
+    <message>
+        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
+        <translation>Los objetos retirados (%1) no pueden superar los objetos colocados (%2).</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
+        <translation>Los recogidos de los detectados (%1) no pueden superar los objetos retirados (%2).</translation>
+    </message>
+    <message>
+        <source>Item %1: enter what it is (bottle, can, ...).</source>
+        <translation>Objeto %1: indique qué es (botella, lata, ...).</translation>
+    </message>
+    <message>
+        <source>Item %1: give both latitude and longitude, or neither.</source>
+        <translation>Objeto %1: indique la latitud y la longitud, o ninguna de las dos.</translation>
+    </message>
+    <message>
+        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
+        <translation>Objeto %1: la latitud %2 está fuera de -90..90 grados.</translation>
+    </message>
+    <message>
+        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
+        <translation>Objeto %1: la longitud %2 está fuera de -180..180 grados.</translation>
+    </message>
+    <message>
+        <source>The item list has %1 items but %2 were placed.</source>
+        <translation>La lista de objetos tiene %1 objetos, pero se colocaron %2.</translation>
+    </message>
+    <message>
+        <source>The item list marks %1 collected but the count says %2.</source>
+        <translation>La lista de objetos marca %1 retirados, pero el recuento dice %2.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min %3 s</source>
+        <translation>%1 h %2 min %3 s</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>registrando</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>completado</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abortado</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>detenido por emergencia</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>No ground truth: enter the operator&apos;s count below.</source>
+        <translation>Sin verdad de terreno: introduzca abajo el recuento del operador.</translation>
+    </message>
+    <message>
+        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
+        <translation>Cifras registradas al final del ensayo (la verdad de la simulación o el resumen del ensayo).</translation>
+    </message>
+    <message>
+        <source>Figures from the operator&apos;s count entered after the trial.</source>
+        <translation>Cifras del recuento del operador introducido tras el ensayo.</translation>
+    </message>
+</context>
+<context>
     <name>DetectionOutcome</name>
     <message>
         <source>pending</source>
@@ -84,6 +191,103 @@
     <message>
         <source>%1: GML is read only here; save as GeoJSON, KML or OpenMower map.json.</source>
         <translation>%1: GML aquí solo se lee; guárdelo como GeoJSON, KML o map.json de OpenMower.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>A: the trial being replayed. B: select another trial in the table, then compare.</source>
+        <translation>A: el ensayo que se reproduce. B: seleccione otro ensayo en la tabla y luego compare.</translation>
+    </message>
+    <message>
+        <source>Compare with the &amp;selected trial</source>
+        <translation>Comparar con el ensayo &amp;seleccionado</translation>
+    </message>
+    <message>
+        <source>Show the replayed trial (A) beside the trial selected in the table (B)</source>
+        <translation>Mostrar el ensayo reproducido (A) junto al ensayo seleccionado en la tabla (B)</translation>
+    </message>
+    <message>
+        <source>Open a trial first (double-click it in the table): it becomes A.</source>
+        <translation>Abra primero un ensayo (haga doble clic en él en la tabla): pasa a ser A.</translation>
+    </message>
+    <message>
+        <source>Select a different trial in the table: it becomes B.</source>
+        <translation>Seleccione otro ensayo en la tabla: pasa a ser B.</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Detections</source>
+        <translation>Detecciones</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Cifras</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Comparar</translation>
+    </message>
+</context>
+<context>
+    <name>TimelineEvents</name>
+    <message>
+        <source>command</source>
+        <translation>orden</translation>
+    </message>
+    <message>
+        <source>state change</source>
+        <translation>cambio de estado</translation>
+    </message>
+    <message>
+        <source>detection</source>
+        <translation>detección</translation>
+    </message>
+    <message>
+        <source>pickup</source>
+        <translation>recogida</translation>
+    </message>
+    <message>
+        <source>link drop</source>
+        <translation>caída del enlace</translation>
+    </message>
+    <message>
+        <source>geofence hold</source>
+        <translation>espera por geovalla</translation>
+    </message>
+    <message>
+        <source>message</source>
+        <translation>mensaje</translation>
+    </message>
+    <message>
+        <source>Command %1 (%2)</source>
+        <translation>Orden %1 (%2)</translation>
+    </message>
+    <message>
+        <source>: acknowledged, result %1, %2 s</source>
+        <translation>: confirmada, resultado %1, %2 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>: no acknowledgement after %n resends</source>
+        <translation>
+            <numerusform>: sin confirmación tras %n reenvío</numerusform>
+            <numerusform>: sin confirmación tras %n reenvíos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detection %1, p(trash) %2</source>
+        <translation>Detección %1, p(basura) %2</translation>
+    </message>
+    <message>
+        <source>Pickup of detection %1: %2</source>
+        <translation>Recogida de la detección %1: %2</translation>
+    </message>
+    <message>
+        <source>No telemetry for %1 s</source>
+        <translation>Sin telemetría durante %1 s</translation>
     </message>
 </context>
 <context>
@@ -307,6 +511,34 @@
     <message>
         <source>The end of trial %1 could not be recorded: %2</source>
         <translation>No se pudo registrar el final del ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>in progress, %1 %</source>
+        <translation>en curso, %1 %</translation>
+    </message>
+    <message>
+        <source>not started: replaced by a new upload</source>
+        <translation>no iniciada: sustituida por una nueva subida</translation>
+    </message>
+    <message>
+        <source>upload failed: %1</source>
+        <translation>fallo al subir: %1</translation>
+    </message>
+    <message>
+        <source>cycle done, an item in the bin</source>
+        <translation>ciclo terminado, un objeto en el contenedor</translation>
+    </message>
+    <message>
+        <source>cycle done, nothing picked</source>
+        <translation>ciclo terminado, nada recogido</translation>
+    </message>
+    <message>
+        <source>brush on</source>
+        <translation>cepillo encendido</translation>
+    </message>
+    <message>
+        <source>brush off</source>
+        <translation>cepillo apagado</translation>
     </message>
 </context>
 <context>
@@ -595,6 +827,33 @@
     <message>
         <source>Demo running at %1x: you are in control (pause, e-stop, manual drive)</source>
         <translation>Demo en marcha a %1x: usted tiene el control (pausa, parada de emergencia, conducción manual)</translation>
+    </message>
+    <message>
+        <source>station closed</source>
+        <translation>estación cerrada</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::station::StationReview</name>
+    <message>
+        <source>&amp;Review trials...</source>
+        <translation>&amp;Revisar ensayos...</translation>
+    </message>
+    <message>
+        <source>Replay, compare, annotate and export the trials recorded in the station&apos;s database</source>
+        <translation>Reproducir, comparar, anotar y exportar los ensayos registrados en la base de datos de la estación</translation>
+    </message>
+    <message>
+        <source>Review trials</source>
+        <translation>Revisar ensayos</translation>
+    </message>
+    <message>
+        <source>The records database %1 could not be opened for review: %2</source>
+        <translation>No se pudo abrir la base de datos de registros %1 para la revisión: %2</translation>
+    </message>
+    <message>
+        <source>The trials could not be listed: %1</source>
+        <translation>No se pudieron listar los ensayos: %1</translation>
     </message>
 </context>
 <context>
@@ -969,32 +1228,12 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
 <context>
     <name>parkbot::ui::live::StatusPanel</name>
     <message>
-        <source>GNSS fix: the robot drives its mission only with RTK fixed</source>
-        <translation>Fix GNSS: el robot conduce su misión solo con RTK fixed</translation>
-    </message>
-    <message>
         <source>Mission</source>
         <translation>Misión</translation>
     </message>
     <message>
         <source>The robot&apos;s mission state</source>
         <translation>El estado de la misión del robot</translation>
-    </message>
-    <message>
-        <source>Correction age</source>
-        <translation>Edad de la corrección</translation>
-    </message>
-    <message>
-        <source>Age of the RTK corrections the robot uses</source>
-        <translation>Edad de las correcciones RTK que usa el robot</translation>
-    </message>
-    <message>
-        <source>Satellites</source>
-        <translation>Satélites</translation>
-    </message>
-    <message>
-        <source>Satellites used in the fix</source>
-        <translation>Satélites usados en el fix</translation>
     </message>
     <message>
         <source>Accuracy</source>
@@ -1093,20 +1332,8 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>SIN FIX</translation>
     </message>
     <message>
-        <source>Fix: %1</source>
-        <translation>Fix: %1</translation>
-    </message>
-    <message>
         <source> (armed)</source>
         <translation> (armado)</translation>
-    </message>
-    <message>
-        <source>not reported</source>
-        <translation>no informado</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 cm</source>
@@ -1163,6 +1390,35 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>✖ digests differ: robot %1, station %2</source>
         <translation>✖ los resúmenes difieren: robot %1, estación %2</translation>
+    </message>
+    <message>
+        <source>GNSS fix: the robot drives its mission only with RTK fixed. Satellites used in the fix; age of the RTK corrections the receiver has</source>
+        <translation>Fix GNSS: el robot solo ejecuta su misión con RTK fixed. Satélites usados en el fix; antigüedad de las correcciones RTK que tiene el receptor</translation>
+    </message>
+    <message>
+        <source>sats n/a</source>
+        <translation>sat. n/d</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sats</source>
+        <translation>
+            <numerusform>%n sat.</numerusform>
+            <numerusform>%n sat.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>corr n/a</source>
+        <translation>corr. n/d</translation>
+    </message>
+    <message>
+        <source>corr %1 s</source>
+        <translation>corr. %1 s</translation>
+    </message>
+    <message>
+        <source>%1
+%2 · %3</source>
+        <translation>%1
+%2 · %3</translation>
     </message>
 </context>
 <context>
@@ -2081,6 +2337,1426 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Plan warnings</source>
         <translation>Advertencias del plan</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review</name>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>single</source>
+        <translation>simple</translation>
+    </message>
+    <message>
+        <source>DGPS</source>
+        <translation>DGPS</translation>
+    </message>
+    <message>
+        <source>RTK float</source>
+        <translation>RTK float</translation>
+    </message>
+    <message>
+        <source>RTK fixed</source>
+        <translation>RTK fixed</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::CompareTrialsWidget</name>
+    <message>
+        <source>same</source>
+        <translation>igual</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>Qué</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>B − A</source>
+        <translation>B − A</translation>
+    </message>
+    <message>
+        <source>Both trials&apos; facts and Table IV figures; the last column is B minus A</source>
+        <translation>Datos y cifras de la Tabla IV de ambos ensayos; la última columna es B menos A</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Ensayo</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>Inicio (UTC)</translation>
+    </message>
+    <message>
+        <source>Duration (robot time)</source>
+        <translation>Duración (tiempo del robot)</translation>
+    </message>
+    <message>
+        <source>Recorded span</source>
+        <translation>Intervalo registrado</translation>
+    </message>
+    <message>
+        <source>Items placed</source>
+        <translation>Objetos colocados</translation>
+    </message>
+    <message>
+        <source>Navigation (driven over / items)</source>
+        <translation>Navegación (pasados por encima / objetos)</translation>
+    </message>
+    <message>
+        <source>Detection (detected / driven over)</source>
+        <translation>Detección (detectados / pasados por encima)</translation>
+    </message>
+    <message>
+        <source>Pickup (picked / detected)</source>
+        <translation>Recogida (recogidos / detectados)</translation>
+    </message>
+    <message>
+        <source>Total (picked / items)</source>
+        <translation>Total (recogidos / objetos)</translation>
+    </message>
+    <message>
+        <source>Removed outside the chain</source>
+        <translation>Retirados fuera de la cadena</translation>
+    </message>
+    <message>
+        <source>False detections</source>
+        <translation>Detecciones falsas</translation>
+    </message>
+    <message>
+        <source>Distractors picked</source>
+        <translation>Distractores recogidos</translation>
+    </message>
+    <message>
+        <source>Detections recorded</source>
+        <translation>Detecciones registradas</translation>
+    </message>
+    <message>
+        <source>Poses recorded</source>
+        <translation>Poses registradas</translation>
+    </message>
+    <message>
+        <source>Track length</source>
+        <translation>Longitud del recorrido</translation>
+    </message>
+    <message>
+        <source>Mean speed over the span</source>
+        <translation>Velocidad media en el intervalo</translation>
+    </message>
+    <message>
+        <source>Both tracks; click near track A to move the replay there</source>
+        <translation>Ambos recorridos; haga clic cerca del recorrido A para llevar la reproducción allí</translation>
+    </message>
+    <message>
+        <source>Track of trial A</source>
+        <translation>Recorrido del ensayo A</translation>
+    </message>
+    <message>
+        <source>Track of trial B</source>
+        <translation>Recorrido del ensayo B</translation>
+    </message>
+    <message>
+        <source>Choose two trials to compare</source>
+        <translation>Elija dos ensayos para comparar</translation>
+    </message>
+    <message>
+        <source>Cannot compare trials %1 and %2: %3</source>
+        <translation>No se pueden comparar los ensayos %1 y %2: %3</translation>
+    </message>
+    <message>
+        <source>none chosen</source>
+        <translation>ninguno elegido</translation>
+    </message>
+    <message>
+        <source>trial %1, %2, %3</source>
+        <translation>ensayo %1, %2, %3</translation>
+    </message>
+    <message>
+        <source>A: %1 &#x2003; B: %2</source>
+        <translation>A: %1 &#x2003; B: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;A&lt;/b&gt; &lt;span style=&apos;color:#1565c0&apos;&gt;━━&lt;/span&gt; thick blue line with a white edge, marker ● A: %1 (%2 points)&lt;br&gt;&lt;b&gt;B&lt;/b&gt; &lt;span style=&apos;color:#e67e00&apos;&gt;─▶─&lt;/span&gt; thin orange line with arrows, marker ■ B: %3 (%4 points)</source>
+        <translation>&lt;b&gt;A&lt;/b&gt; &lt;span style=&apos;color:#1565c0&apos;&gt;━━&lt;/span&gt; línea azul gruesa con borde blanco, marcador ● A: %1 (%2 puntos)&lt;br&gt;&lt;b&gt;B&lt;/b&gt; &lt;span style=&apos;color:#e67e00&apos;&gt;─▶─&lt;/span&gt; línea naranja fina con flechas, marcador ■ B: %3 (%4 puntos)</translation>
+    </message>
+    <message>
+        <source>differs</source>
+        <translation>difiere</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>no truth</source>
+        <translation>sin verdad de terreno</translation>
+    </message>
+    <message>
+        <source> points</source>
+        <translation> puntos</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::DetectionsReviewList</name>
+    <message>
+        <source>no pickup reported</source>
+        <translation>sin informe de recogida</translation>
+    </message>
+    <message>
+        <source>picked</source>
+        <translation>recogido</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>fallado</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abortado</translation>
+    </message>
+    <message>
+        <source>too large</source>
+        <translation>demasiado grande</translation>
+    </message>
+    <message>
+        <source>%1° %2, %3° %4</source>
+        <translation>%1° %2, %3° %4</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>O</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Imagen</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tiempo (s)</translation>
+    </message>
+    <message>
+        <source>p(trash)</source>
+        <translation>p(basura)</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Posición</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Detections with the camera&apos;s image; click one (or press Enter) to go to its time</source>
+        <translation>Detecciones con la imagen de la cámara; haga clic en una (o pulse Intro) para ir a su momento</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Ningún ensayo abierto</translation>
+    </message>
+    <message>
+        <source>Cannot show the detections of trial %1: %2</source>
+        <translation>No se pueden mostrar las detecciones del ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Camera image %1 × %2 px</source>
+        <translation>Imagen de la cámara %1 × %2 px</translation>
+    </message>
+    <message>
+        <source>no image</source>
+        <translation>sin imagen</translation>
+    </message>
+    <message>
+        <source>image unreadable</source>
+        <translation>imagen ilegible</translation>
+    </message>
+    <message>
+        <source>No thumbnail arrived for this detection</source>
+        <translation>No llegó ninguna miniatura para esta detección</translation>
+    </message>
+    <message>
+        <source>The thumbnail&apos;s %1 bytes are not an image Qt can read</source>
+        <translation>Los %1 bytes de la miniatura no son una imagen que Qt pueda leer</translation>
+    </message>
+    <message>
+        <source>Pickup reported at %1 s</source>
+        <translation>Recogida informada a los %1 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n detection(s)</source>
+        <translation>
+            <numerusform>%n detección</numerusform>
+            <numerusform>%n detecciones</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 picked, %2 not picked, %3 without a pickup report</source>
+        <translation>%1 recogidas, %2 no recogidas, %3 sin informe de recogida</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReplayController</name>
+    <message>
+        <source>Trial %1 is not in the records database (deleted?)</source>
+        <translation>El ensayo %1 no está en la base de datos de registros (¿eliminado?)</translation>
+    </message>
+    <message>
+        <source>Trial %1 has no recorded rows to replay</source>
+        <translation>El ensayo %1 no tiene filas registradas que reproducir</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>en espera</translation>
+    </message>
+    <message>
+        <source>the field of trial %1</source>
+        <translation>el campo del ensayo %1</translation>
+    </message>
+    <message>
+        <source>No field was recorded with this trial.</source>
+        <translation>No se registró ningún campo con este ensayo.</translation>
+    </message>
+    <message>
+        <source>Could not open trial %1 for replay: %2</source>
+        <translation>No se pudo abrir el ensayo %1 para reproducirlo: %2</translation>
+    </message>
+    <message>
+        <source>Replay of trial %1 could not read the pose at this time: %2</source>
+        <translation>La reproducción del ensayo %1 no pudo leer la pose en este momento: %2</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewCompareMarkers</name>
+    <message>
+        <source>Compared trials at the replay&apos;s time</source>
+        <translation>Ensayos comparados en el momento de la reproducción</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <comment>trial A on the comparison map</comment>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <comment>trial B on the comparison map</comment>
+        <translation>B</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewFiguresText</name>
+    <message>
+        <source>Items placed</source>
+        <translation>Objetos colocados</translation>
+    </message>
+    <message>
+        <source>Items collected</source>
+        <translation>Objetos retirados</translation>
+    </message>
+    <message>
+        <source>Driven over</source>
+        <translation>Pasados por encima</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Detectados</translation>
+    </message>
+    <message>
+        <source>Picked of detected</source>
+        <translation>Recogidos de los detectados</translation>
+    </message>
+    <message>
+        <source>False detections</source>
+        <translation>Detecciones falsas</translation>
+    </message>
+    <message>
+        <source>Distractors picked</source>
+        <translation>Distractores recogidos</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewPlotsPanel</name>
+    <message>
+        <source>No trial open</source>
+        <translation>Ningún ensayo abierto</translation>
+    </message>
+    <message>
+        <source>Whole trial</source>
+        <translation>Ensayo completo</translation>
+    </message>
+    <message>
+        <source>Show the whole trial again (the mouse wheel over a chart zooms all charts)</source>
+        <translation>Mostrar de nuevo el ensayo completo (la rueda del ratón sobre un gráfico amplía todos los gráficos)</translation>
+    </message>
+    <message>
+        <source>The values at the replay&apos;s time (the black line on every chart)</source>
+        <translation>Los valores en el momento de la reproducción (la línea negra de cada gráfico)</translation>
+    </message>
+    <message>
+        <source>%.0f s</source>
+        <comment>time axis labels: seconds since the start</comment>
+        <translation>%.0f s</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s speed over ground; click to go to that time</source>
+        <translation>La velocidad sobre el suelo del robot; haga clic para ir a ese momento</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidad</translation>
+    </message>
+    <message>
+        <source>━ speed over ground (m/s)</source>
+        <translation>━ velocidad sobre el suelo (m/s)</translation>
+    </message>
+    <message>
+        <source>GNSS fix type and horizontal accuracy; click to go to that time</source>
+        <translation>Tipo de fix GNSS y precisión horizontal; haga clic para ir a ese momento</translation>
+    </message>
+    <message>
+        <source>accuracy (m)</source>
+        <translation>precisión (m)</translation>
+    </message>
+    <message>
+        <source>GNSS fix</source>
+        <translation>Fix GNSS</translation>
+    </message>
+    <message>
+        <source>━ fix type (thick step, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
+        <translation>━ tipo de fix (escalón grueso, izquierda) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; precisión horizontal (discontinua, derecha, metros, logarítmica)</translation>
+    </message>
+    <message>
+        <source>Distance from the planned lane; click to go to that time</source>
+        <translation>Distancia al carril planificado; haga clic para ir a ese momento</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Cross-track error</source>
+        <translation>Desvío lateral</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1565c0&apos;&gt;━&lt;/span&gt; distance from the planned lane (m, + right of it)</source>
+        <translation>&lt;span style=&apos;color:#1565c0&apos;&gt;━&lt;/span&gt; distancia al carril planificado (m, + a su derecha)</translation>
+    </message>
+    <message>
+        <source>Each frame&apos;s p(trash), the moving average, the thresholds and the pickup triggers; click to go to that time</source>
+        <translation>La p(basura) de cada fotograma, la media móvil, los umbrales y los disparos de recogida; haga clic para ir a ese momento</translation>
+    </message>
+    <message>
+        <source>p(trash)</source>
+        <translation>p(basura)</translation>
+    </message>
+    <message>
+        <source>Link loss and command round-trip times; click to go to that time</source>
+        <translation>Pérdida del enlace y tiempos de ida y vuelta de las órdenes; haga clic para ir a ese momento</translation>
+    </message>
+    <message>
+        <source>loss (%)</source>
+        <translation>pérdida (%)</translation>
+    </message>
+    <message>
+        <source>round trip (ms)</source>
+        <translation>ida y vuelta (ms)</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Enlace</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;━&lt;/span&gt; frames lost (%, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;●&lt;/span&gt; command round trip: sent to acknowledged (ms, right)</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;━&lt;/span&gt; tramas perdidas (%, izquierda) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;●&lt;/span&gt; ida y vuelta de las órdenes: de enviada a confirmada (ms, derecha)</translation>
+    </message>
+    <message>
+        <source>Cannot show the plots of trial %1: %2</source>
+        <translation>No se pueden mostrar los gráficos del ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 – %2, %3 since the first record</source>
+        <translation>Ensayo %1 – %2, %3 desde el primer registro</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1565c0&apos;&gt;─&lt;/span&gt; per frame (thin) &amp;nbsp; ━ moving average of %1 (thick) &amp;nbsp; &lt;span style=&apos;color:#b33c00&apos;&gt;╌&lt;/span&gt; %2 frame is trash (dashed) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;‒·&lt;/span&gt; %3 pickup starts (dash-dot) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;▲&lt;/span&gt; pickup trigger (detection)%4</source>
+        <translation>&lt;span style=&apos;color:#1565c0&apos;&gt;─&lt;/span&gt; por fotograma (fina) &amp;nbsp; ━ media móvil de %1 (gruesa) &amp;nbsp; &lt;span style=&apos;color:#b33c00&apos;&gt;╌&lt;/span&gt; %2 el fotograma es basura (discontinua) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;‒·&lt;/span&gt; %3 empieza la recogida (punto y raya) &amp;nbsp; &lt;span style=&apos;color:#c62828&apos;&gt;▲&lt;/span&gt; disparo de recogida (detección)%4</translation>
+    </message>
+    <message>
+        <source> – thresholds not recorded: the paper&apos;s shown</source>
+        <translation> – umbrales no registrados: se muestran los del artículo</translation>
+    </message>
+    <message>
+        <source>%1 frame is trash</source>
+        <translation>%1 el fotograma es basura</translation>
+    </message>
+    <message>
+        <source>%1 pickup starts</source>
+        <translation>%1 empieza la recogida</translation>
+    </message>
+    <message>
+        <source>No positions recorded</source>
+        <translation>No hay posiciones registradas</translation>
+    </message>
+    <message>
+        <source>No fix type recorded (no GPS_RAW_INT)</source>
+        <translation>No hay tipo de fix registrado (sin GPS_RAW_INT)</translation>
+    </message>
+    <message>
+        <source>No cross-track error recorded (no NAV_CONTROLLER_OUTPUT)</source>
+        <translation>No hay desvío lateral registrado (sin NAV_CONTROLLER_OUTPUT)</translation>
+    </message>
+    <message>
+        <source>No camera frames classified</source>
+        <translation>No hay fotogramas de cámara clasificados</translation>
+    </message>
+    <message>
+        <source>No link statistics recorded</source>
+        <translation>No hay estadísticas del enlace registradas</translation>
+    </message>
+    <message>
+        <source>Showing %1–%2 s</source>
+        <translation>Mostrando %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Open a trial to see its plots.</source>
+        <translation>Abra un ensayo para ver sus gráficos.</translation>
+    </message>
+    <message>
+        <source>At %1 s</source>
+        <translation>A los %1 s</translation>
+    </message>
+    <message>
+        <source>speed %1 m/s</source>
+        <translation>velocidad %1 m/s</translation>
+    </message>
+    <message>
+        <source>fix %1, accuracy %2 m</source>
+        <translation>fix %1, precisión %2 m</translation>
+    </message>
+    <message>
+        <source>cross-track %1 m</source>
+        <translation>desvío lateral %1 m</translation>
+    </message>
+    <message>
+        <source>p(trash) %1, average %2</source>
+        <translation>p(basura) %1, media %2</translation>
+    </message>
+    <message>
+        <source>loss %1 %</source>
+        <translation>pérdida %1 %</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewTruthEditor</name>
+    <message>
+        <source>Ground truth (the operator&apos;s count after the trial)</source>
+        <translation>Verdad de terreno (el recuento del operador tras el ensayo)</translation>
+    </message>
+    <message>
+        <source>Litter items placed on (or found in) the field before the trial</source>
+        <translation>Objetos de basura colocados en el campo (o encontrados en él) antes del ensayo</translation>
+    </message>
+    <message>
+        <source>Items the robot&apos;s camera patch passed over (any part of them)</source>
+        <translation>Objetos sobre los que pasó la zona de detección de la cámara del robot (cualquier parte de ellos)</translation>
+    </message>
+    <message>
+        <source>Of those driven over, items the robot detected</source>
+        <translation>De los pasados por encima, objetos que el robot detectó</translation>
+    </message>
+    <message>
+        <source>Of those detected, items the rake picked up</source>
+        <translation>De los detectados, objetos que el rastrillo recogió</translation>
+    </message>
+    <message>
+        <source>Items gone from the field after the trial, however they were removed</source>
+        <translation>Objetos que ya no estaban en el campo tras el ensayo, sin importar cómo se retiraron</translation>
+    </message>
+    <message>
+        <source>Detections where there was no litter</source>
+        <translation>Detecciones donde no había basura</translation>
+    </message>
+    <message>
+        <source>Things that are not litter (leaves, stones) the rake picked up</source>
+        <translation>Cosas que no son basura (hojas, piedras) que el rastrillo recogió</translation>
+    </message>
+    <message>
+        <source>Items placed:</source>
+        <translation>Objetos colocados:</translation>
+    </message>
+    <message>
+        <source>Driven over:</source>
+        <translation>Pasados por encima:</translation>
+    </message>
+    <message>
+        <source>Detected (of driven over):</source>
+        <translation>Detectados (de los pasados por encima):</translation>
+    </message>
+    <message>
+        <source>Picked (of detected):</source>
+        <translation>Recogidos (de los detectados):</translation>
+    </message>
+    <message>
+        <source>Items collected in all:</source>
+        <translation>Objetos retirados en total:</translation>
+    </message>
+    <message>
+        <source>False detections:</source>
+        <translation>Detecciones falsas:</translation>
+    </message>
+    <message>
+        <source>Distractors picked:</source>
+        <translation>Distractores recogidos:</translation>
+    </message>
+    <message>
+        <source>Items one by one (optional; position in decimal degrees):</source>
+        <translation>Objetos uno a uno (opcional; posición en grados decimales):</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>Latitud</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>Longitud</translation>
+    </message>
+    <message>
+        <source>Collected</source>
+        <translation>Retirado</translation>
+    </message>
+    <message>
+        <source>One row per item: what it is, where it lay (optional) and whether it was collected</source>
+        <translation>Una fila por objeto: qué es, dónde estaba (opcional) y si se retiró</translation>
+    </message>
+    <message>
+        <source>&amp;Add item</source>
+        <translation>&amp;Añadir objeto</translation>
+    </message>
+    <message>
+        <source>Add a row for one more item</source>
+        <translation>Añadir una fila para un objeto más</translation>
+    </message>
+    <message>
+        <source>&amp;Remove item</source>
+        <translation>&amp;Quitar objeto</translation>
+    </message>
+    <message>
+        <source>Remove the selected item&apos;s row</source>
+        <translation>Quitar la fila del objeto seleccionado</translation>
+    </message>
+    <message>
+        <source>&amp;Save ground truth</source>
+        <translation>&amp;Guardar verdad de terreno</translation>
+    </message>
+    <message>
+        <source>Write this count to the trial (it replaces an earlier count by the operator)</source>
+        <translation>Escribir este recuento en el ensayo (sustituye un recuento anterior del operador)</translation>
+    </message>
+    <message>
+        <source>Item %1: %2 “%3” is not a number.</source>
+        <translation>Objeto %1: %2 «%3» no es un número.</translation>
+    </message>
+    <message>
+        <source>latitude</source>
+        <translation>latitud</translation>
+    </message>
+    <message>
+        <source>longitude</source>
+        <translation>longitud</translation>
+    </message>
+    <message>
+        <source>Cannot save yet:</source>
+        <translation>Aún no se puede guardar:</translation>
+    </message>
+    <message>
+        <source>bottle</source>
+        <translation>botella</translation>
+    </message>
+    <message>
+        <source>collected</source>
+        <translation>retirado</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::ReviewWindow</name>
+    <message>
+        <source>Parkbot — review trials</source>
+        <translation>Parkbot — revisar ensayos</translation>
+    </message>
+    <message>
+        <source>Double-click a trial or press Enter to replay it</source>
+        <translation>Haga doble clic en un ensayo o pulse Intro para reproducirlo</translation>
+    </message>
+    <message>
+        <source>No trial open: pick one in the table and press Enter</source>
+        <translation>Ningún ensayo abierto: elija uno en la tabla y pulse Intro</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>Reproducir o pausar la reproducción (Espacio)</translation>
+    </message>
+    <message>
+        <source>❚❚ Pause</source>
+        <translation>❚❚ Pausa</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidad</translation>
+    </message>
+    <message>
+        <source>Replay speed: 0.1x to 50x real time</source>
+        <translation>Velocidad de reproducción: de 0,1x a 50x el tiempo real</translation>
+    </message>
+    <message>
+        <source>%1x</source>
+        <translation>%1x</translation>
+    </message>
+    <message>
+        <source>Replay time since the trial&apos;s start / the trial&apos;s length</source>
+        <translation>Tiempo de reproducción desde el inicio del ensayo / duración del ensayo</translation>
+    </message>
+    <message>
+        <source>The local time of day at the replay time</source>
+        <translation>La hora local del día en el momento de la reproducción</translation>
+    </message>
+    <message>
+        <source>at %1</source>
+        <translation>a las %1</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Ir a</translation>
+    </message>
+    <message>
+        <source>h:mm:ss</source>
+        <translation>h:mm:ss</translation>
+    </message>
+    <message>
+        <source>Time since the trial&apos;s start (h:mm:ss, m:ss or seconds); Enter jumps there</source>
+        <translation>Tiempo desde el inicio del ensayo (h:mm:ss, m:ss o segundos); Intro salta allí</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Revisión</translation>
+    </message>
+    <message>
+        <source>&amp;Trial</source>
+        <translation>&amp;Ensayo</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>&amp;Abrir</translation>
+    </message>
+    <message>
+        <source>Replay the trial selected in the table (Enter)</source>
+        <translation>Reproducir el ensayo seleccionado en la tabla (Intro)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>Ac&amp;tualizar</translation>
+    </message>
+    <message>
+        <source>Read the list of trials again (F5)</source>
+        <translation>Volver a leer la lista de ensayos (F5)</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportar</translation>
+    </message>
+    <message>
+        <source>MAVLink telemetry log (QGroundControl, Mission Planner): every frame both ways</source>
+        <translation>Registro de telemetría MAVLink (QGroundControl, Mission Planner): todas las tramas en ambos sentidos</translation>
+    </message>
+    <message>
+        <source>A folder of CSV files, one per table, time first (PlotJuggler)</source>
+        <translation>Una carpeta de archivos CSV, uno por tabla, con el tiempo primero (PlotJuggler)</translation>
+    </message>
+    <message>
+        <source>The track, detections and pickups as GeoJSON (QGIS, geojson.io)</source>
+        <translation>El recorrido, las detecciones y las recogidas como GeoJSON (QGIS, geojson.io)</translation>
+    </message>
+    <message>
+        <source>An MCAP file with pose, classification, detection and event channels (Foxglove, Lichtblick)</source>
+        <translation>Un archivo MCAP con canales de pose, clasificación, detección y eventos (Foxglove, Lichtblick)</translation>
+    </message>
+    <message>
+        <source>Export as &amp;tlog...</source>
+        <translation>Exportar como &amp;tlog...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;CSV...</source>
+        <translation>Exportar como &amp;CSV...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;GeoJSON...</source>
+        <translation>Exportar como &amp;GeoJSON...</translation>
+    </message>
+    <message>
+        <source>Export as &amp;MCAP...</source>
+        <translation>Exportar como &amp;MCAP...</translation>
+    </message>
+    <message>
+        <source>&amp;Delete...</source>
+        <translation>E&amp;liminar...</translation>
+    </message>
+    <message>
+        <source>Delete the trial and everything recorded with it, after a confirmation</source>
+        <translation>Eliminar el ensayo y todo lo registrado con él, tras una confirmación</translation>
+    </message>
+    <message>
+        <source>&amp;Save notes</source>
+        <translation>&amp;Guardar notas</translation>
+    </message>
+    <message>
+        <source>Save the notes in the records database (Ctrl+S)</source>
+        <translation>Guardar las notas en la base de datos de registros (Ctrl+S)</translation>
+    </message>
+    <message>
+        <source>&amp;Notes</source>
+        <translation>&amp;Notas</translation>
+    </message>
+    <message>
+        <source>Show and edit the trial&apos;s notes</source>
+        <translation>Mostrar y editar las notas del ensayo</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportar</translation>
+    </message>
+    <message>
+        <source>Export the opened trial as tlog, CSV, GeoJSON or MCAP</source>
+        <translation>Exportar el ensayo abierto como tlog, CSV, GeoJSON o MCAP</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Cerrar</translation>
+    </message>
+    <message>
+        <source>Close the review window</source>
+        <translation>Cerrar la ventana de revisión</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Paneles</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>Notes on this trial: weather, lawn, what went wrong...</source>
+        <translation>Notas sobre este ensayo: tiempo, césped, qué salió mal...</translation>
+    </message>
+    <message>
+        <source>The opened trial&apos;s notes, saved in the records database (Ctrl+S)</source>
+        <translation>Las notas del ensayo abierto, guardadas en la base de datos de registros (Ctrl+S)</translation>
+    </message>
+    <message>
+        <source>Save notes</source>
+        <translation>Guardar notas</translation>
+    </message>
+    <message>
+        <source>Could not read the list of trials: %1</source>
+        <translation>No se pudo leer la lista de ensayos: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trials</source>
+        <translation>
+            <numerusform>%n ensayo</numerusform>
+            <numerusform>%n ensayos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a trial in the table first</source>
+        <translation>Seleccione primero un ensayo en la tabla</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Ningún ensayo abierto</translation>
+    </message>
+    <message>
+        <source>Trial %1 · %2 · %3 · %4 · started %5</source>
+        <translation>Ensayo %1 · %2 · %3 · %4 · iniciado %5</translation>
+    </message>
+    <message>
+        <source>(no field)</source>
+        <translation>(sin campo)</translation>
+    </message>
+    <message>
+        <source>(unknown robot)</source>
+        <translation>(robot desconocido)</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>▶ Play</source>
+        <translation>▶ Reproducir</translation>
+    </message>
+    <message>
+        <source>Review trials</source>
+        <translation>Revisar ensayos</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a time: type h:mm:ss, m:ss or seconds since the start</source>
+        <translation>&apos;%1&apos; no es una hora: escriba h:mm:ss, m:ss o segundos desde el inicio</translation>
+    </message>
+    <message>
+        <source>Folder for the CSV files of trial %1</source>
+        <translation>Carpeta para los archivos CSV del ensayo %1</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as tlog</source>
+        <translation>Exportar el ensayo %1 como tlog</translation>
+    </message>
+    <message>
+        <source>Telemetry logs (*.tlog)</source>
+        <translation>Registros de telemetría (*.tlog)</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as GeoJSON</source>
+        <translation>Exportar el ensayo %1 como GeoJSON</translation>
+    </message>
+    <message>
+        <source>GeoJSON (*.geojson *.json)</source>
+        <translation>GeoJSON (*.geojson *.json)</translation>
+    </message>
+    <message>
+        <source>Export trial %1 as MCAP</source>
+        <translation>Exportar el ensayo %1 como MCAP</translation>
+    </message>
+    <message>
+        <source>MCAP (*.mcap)</source>
+        <translation>MCAP (*.mcap)</translation>
+    </message>
+    <message>
+        <source>Open a trial before exporting it</source>
+        <translation>Abra un ensayo antes de exportarlo</translation>
+    </message>
+    <message numerus="yes">
+        <source>Trial %1 exported as %2 to %3 (%n rows)</source>
+        <translation>
+            <numerusform>Ensayo %1 exportado como %2 a %3 (%n fila)</numerusform>
+            <numerusform>Ensayo %1 exportado como %2 a %3 (%n filas)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export of trial %1 failed: %2</source>
+        <translation>Falló la exportación del ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not read trial %1: %2</source>
+        <translation>No se pudo leer el ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 is still being recorded; it can be deleted once it has ended.</source>
+        <translation>El ensayo %1 aún se está registrando; se podrá eliminar cuando haya terminado.</translation>
+    </message>
+    <message>
+        <source>Delete trial %1?</source>
+        <translation>¿Eliminar el ensayo %1?</translation>
+    </message>
+    <message>
+        <source>Delete trial %1 (%2, %3, started %4 UTC) and everything recorded with it?
+
+This cannot be undone; export it first to keep a copy.</source>
+        <translation>¿Eliminar el ensayo %1 (%2, %3, iniciado %4 UTC) y todo lo registrado con él?
+
+Esto no se puede deshacer; expórtelo antes para conservar una copia.</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Could not delete trial %1: %2</source>
+        <translation>No se pudo eliminar el ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Trial %1 deleted</source>
+        <translation>Ensayo %1 eliminado</translation>
+    </message>
+    <message>
+        <source>Could not save the notes of trial %1: %2</source>
+        <translation>No se pudieron guardar las notas del ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>Notes of trial %1 saved</source>
+        <translation>Notas del ensayo %1 guardadas</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TimelineWidget</name>
+    <message>
+        <source>Replay timeline</source>
+        <translation>Línea de tiempo de la reproducción</translation>
+    </message>
+    <message>
+        <source>Click or drag to seek; click an event marker to jump to it.
+Space: play or pause · Left/Right: 1 s · Shift+Left/Right: 10 s · Home/End</source>
+        <translation>Haga clic o arrastre para desplazarse; haga clic en un marcador de evento para saltar a él.
+Espacio: reproducir o pausar · Izquierda/Derecha: 1 s · Mayús+Izquierda/Derecha: 10 s · Inicio/Fin</translation>
+    </message>
+    <message>
+        <source>No trial open</source>
+        <translation>Ningún ensayo abierto</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>... and %n more</source>
+        <translation>
+            <numerusform>... y %n más</numerusform>
+            <numerusform>... y %n más</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 — click to go there</source>
+        <translation>%1 — haga clic para ir allí</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialFiguresWidget</name>
+    <message>
+        <source>Table IV figures</source>
+        <translation>Cifras de la Tabla IV</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Etapa</translation>
+    </message>
+    <message>
+        <source>Counted</source>
+        <translation>Contados</translation>
+    </message>
+    <message>
+        <source>n/N</source>
+        <translation>n/N</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s figures; they nest: driven over ⊇ detected ⊇ picked</source>
+        <translation>Las cifras del artículo; están anidadas: pasados por encima ⊇ detectados ⊇ recogidos</translation>
+    </message>
+    <message>
+        <source>Navigation</source>
+        <translation>Navegación</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detección</translation>
+    </message>
+    <message>
+        <source>Pickup</source>
+        <translation>Recogida</translation>
+    </message>
+    <message>
+        <source>Total</source>
+        <translation>Total</translation>
+    </message>
+    <message>
+        <source>driven over / items</source>
+        <translation>pasados por encima / objetos</translation>
+    </message>
+    <message>
+        <source>detected / driven over</source>
+        <translation>detectados / pasados por encima</translation>
+    </message>
+    <message>
+        <source>picked / detected</source>
+        <translation>recogidos / detectados</translation>
+    </message>
+    <message>
+        <source>picked / items</source>
+        <translation>recogidos / objetos</translation>
+    </message>
+    <message>
+        <source>Also:</source>
+        <translation>Además:</translation>
+    </message>
+    <message>
+        <source>Truth:</source>
+        <translation>Verdad de terreno:</translation>
+    </message>
+    <message>
+        <source>So far:</source>
+        <translation>Hasta ahora:</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Ensayo</translation>
+    </message>
+    <message>
+        <source>Outcome:</source>
+        <translation>Resultado:</translation>
+    </message>
+    <message>
+        <source>Duration:</source>
+        <translation>Duración:</translation>
+    </message>
+    <message>
+        <source>Field:</source>
+        <translation>Campo:</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Robot:</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>Operador:</translation>
+    </message>
+    <message>
+        <source>Started (UTC):</source>
+        <translation>Inicio (UTC):</translation>
+    </message>
+    <message>
+        <source>Ended (UTC):</source>
+        <translation>Fin (UTC):</translation>
+    </message>
+    <message>
+        <source>Software:</source>
+        <translation>Software:</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Modelo:</translation>
+    </message>
+    <message>
+        <source>Thresholds:</source>
+        <translation>Umbrales:</translation>
+    </message>
+    <message>
+        <source>Go to the start</source>
+        <translation>Ir al inicio</translation>
+    </message>
+    <message>
+        <source>Move the replay to the trial&apos;s first record</source>
+        <translation>Llevar la reproducción al primer registro del ensayo</translation>
+    </message>
+    <message>
+        <source>Go to the end</source>
+        <translation>Ir al final</translation>
+    </message>
+    <message>
+        <source>Move the replay to the trial&apos;s last record</source>
+        <translation>Llevar la reproducción al último registro del ensayo</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>The operator&apos;s notes on this trial (weather, grass, what went wrong)</source>
+        <translation>Las notas del operador sobre este ensayo (tiempo, césped, qué salió mal)</translation>
+    </message>
+    <message>
+        <source>Save &amp;notes</source>
+        <translation>Guardar &amp;notas</translation>
+    </message>
+    <message>
+        <source>Write the notes to the trial</source>
+        <translation>Escribir las notas en el ensayo</translation>
+    </message>
+    <message>
+        <source>Open a trial to edit its ground truth and notes.</source>
+        <translation>Abra un ensayo para editar su verdad de terreno y sus notas.</translation>
+    </message>
+    <message>
+        <source>The records database is open read-only here: ground truth and notes cannot be saved.</source>
+        <translation>La base de datos de registros está abierta aquí en solo lectura: no se pueden guardar la verdad de terreno ni las notas.</translation>
+    </message>
+    <message>
+        <source>Cannot show trial %1: %2</source>
+        <translation>No se puede mostrar el ensayo %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 robot time (armed to end); %2 recorded</source>
+        <translation>%1 de tiempo del robot (del armado al final); %2 registrados</translation>
+    </message>
+    <message>
+        <source>%1 (version id %2)</source>
+        <translation>%1 (id de versión %2)</translation>
+    </message>
+    <message>
+        <source>still recording</source>
+        <translation>aún registrándose</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
+    </message>
+    <message>
+        <source>%1 removed outside the chain (not in total) · %2 false detections · %3 distractors picked</source>
+        <translation>%1 retirados fuera de la cadena (no en el total) · %2 detecciones falsas · %3 distractores recogidos</translation>
+    </message>
+    <message>
+        <source>at %1 s: %2 of %3 detections, %4 of %5 pickups</source>
+        <translation>a los %1 s: %2 de %3 detecciones, %4 de %5 recogidas</translation>
+    </message>
+    <message>
+        <source>The notes were not saved: %1</source>
+        <translation>Las notas no se guardaron: %1</translation>
+    </message>
+    <message>
+        <source>✔ Notes saved at %1</source>
+        <translation>✔ Notas guardadas a las %1</translation>
+    </message>
+    <message>
+        <source>The ground truth was not saved: %1</source>
+        <translation>La verdad de terreno no se guardó: %1</translation>
+    </message>
+    <message>
+        <source>Ground truth saved at %1; the figures above use it.</source>
+        <translation>Verdad de terreno guardada a las %1; las cifras de arriba la usan.</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialsFilterBar</name>
+    <message>
+        <source>Show only the trials on this field</source>
+        <translation>Mostrar solo los ensayos en este campo</translation>
+    </message>
+    <message>
+        <source>Show only the trials of this robot</source>
+        <translation>Mostrar solo los ensayos de este robot</translation>
+    </message>
+    <message>
+        <source>Show only the trials that ended this way</source>
+        <translation>Mostrar solo los ensayos que terminaron así</translation>
+    </message>
+    <message>
+        <source>Any outcome</source>
+        <translation>Cualquier resultado</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Desde</translation>
+    </message>
+    <message>
+        <source>Only trials started on or after this day (local time)</source>
+        <translation>Solo los ensayos iniciados este día o después (hora local)</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Hasta</translation>
+    </message>
+    <message>
+        <source>Only trials started on or before this day (local time)</source>
+        <translation>Solo los ensayos iniciados este día o antes (hora local)</translation>
+    </message>
+    <message>
+        <source>Clear filters</source>
+        <translation>Borrar filtros</translation>
+    </message>
+    <message>
+        <source>Show every trial again</source>
+        <translation>Mostrar de nuevo todos los ensayos</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Any field</source>
+        <translation>Cualquier campo</translation>
+    </message>
+    <message>
+        <source>Any robot</source>
+        <translation>Cualquier robot</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::review::TrialsTableModel</name>
+    <message>
+        <source>recording</source>
+        <translation>registrando</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>completado</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abortado</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>detenido por emergencia</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>(no field)</source>
+        <translation>(sin campo)</translation>
+    </message>
+    <message>
+        <source>(unknown)</source>
+        <translation>(desconocido)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items driven over</source>
+        <translation>Se pasó por encima de %1 de %2 objetos</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items driven over were detected</source>
+        <translation>Se detectaron %1 de los %2 objetos pasados por encima</translation>
+    </message>
+    <message>
+        <source>%1 of %2 detected items were picked</source>
+        <translation>Se recogieron %1 de los %2 objetos detectados</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items picked; %3 removed outside the chain</source>
+        <translation>Se recogieron %1 de %2 objetos; %3 retirados fuera de la cadena</translation>
+    </message>
+    <message>
+        <source>Started %1 UTC</source>
+        <translation>Iniciado %1 UTC</translation>
+    </message>
+    <message>
+        <source>No ground truth recorded for this trial</source>
+        <translation>No hay verdad de terreno registrada para este ensayo</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Id</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Nav.</source>
+        <translation>Nav.</translation>
+    </message>
+    <message>
+        <source>Det.</source>
+        <translation>Det.</translation>
+    </message>
+    <message>
+        <source>Pick</source>
+        <translation>Recog.</translation>
+    </message>
+    <message>
+        <source>Total</source>
+        <translation>Total</translation>
+    </message>
+    <message>
+        <source>Local time the trial started</source>
+        <translation>Hora local de inicio del ensayo</translation>
+    </message>
+    <message>
+        <source>Robot time from arming to the end (h:mm:ss)</source>
+        <translation>Tiempo del robot desde el armado hasta el final (h:mm:ss)</translation>
+    </message>
+    <message>
+        <source>Table IV navigation: items driven over of items placed</source>
+        <translation>Navegación de la Tabla IV: objetos pasados por encima de los objetos colocados</translation>
+    </message>
+    <message>
+        <source>Table IV detection: items detected of items driven over</source>
+        <translation>Detección de la Tabla IV: objetos detectados de los pasados por encima</translation>
+    </message>
+    <message>
+        <source>Table IV pickup: items picked of items detected</source>
+        <translation>Recogida de la Tabla IV: objetos recogidos de los detectados</translation>
+    </message>
+    <message>
+        <source>Table IV: items picked of items placed</source>
+        <translation>Tabla IV: objetos recogidos de los objetos colocados</translation>
     </message>
 </context>
 <context>

@@ -12,6 +12,7 @@ add_subdirectory(planning)
 add_subdirectory(live)
 add_subdirectory(security)
 add_subdirectory(rtk)
+add_subdirectory(review)
 
 add_library(parkbot_ui STATIC
   main_window.cpp

@@ -19,5 +19,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/trial.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/trials.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/perception.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dataset.cmake OPTIONAL)
 
 install(TARGETS parkbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

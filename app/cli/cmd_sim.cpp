@@ -2,6 +2,7 @@
 // The simulated world as a georeferenced image (PNG/JPEG/TIFF + world file in WGS84), for the
 // station's map background. Same field and seed as `parkbot-onboard --sim`: it lines up.
 #include "cli_support.hpp"
+#include "cmd_sim_textures.hpp"
 #include "command_registry.hpp"
 
 #include "parkbot/core/error.hpp"
@@ -103,7 +104,8 @@ int simCommand(const QStringList& args)
     return dispatchSubcommand(
         QStringLiteral("sim"), args,
         {{"world-image", "parkbot sim world-image FIELD [--seed S] [--resolution M] [--margin M] --out FILE.png [--json]",
-          worldImage}});
+          worldImage},
+         {"textures", "parkbot sim textures SRC OUT [--tile PX] [--tiles N] [--texel M] [--json]", simTextures}});
 }
 
 const CommandRegistration registration("sim", simCommand);

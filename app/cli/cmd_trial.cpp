@@ -6,6 +6,7 @@
 // digest, arms, starts, supervises to the end, and the trial goes into the records database.
 #include "cli_support.hpp"
 #include "command_registry.hpp"
+#include "trial_model.hpp"
 
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
@@ -16,7 +17,10 @@
 #include "parkbot/comms/vehicle/mav_enums.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
+#include "parkbot/comms/vehicle/field_fence.hpp"
+#include "parkbot/comms/vehicle/planner_parameters.hpp"
 #include "parkbot/records/mavlink/link_recorder.hpp"
+#include "parkbot/records/plan_record.hpp"
 #include "parkbot/records/trial_recorder.hpp"
 #include "parkbot/records/utc_time.hpp"
 
@@ -28,6 +32,11 @@
 #include <QStandardPaths>
 #include <QTextStream>
 #include <QTimer>
+
+#ifdef Q_OS_UNIX
+#include <pwd.h>
+#include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -185,6 +194,17 @@ int trialCommand(const QStringList& args)
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
     parser.addOptions({trash, distractors, seed, speedUp, link, db, timeout, robotWait, batteryDrain, paperLocalizer,
                        signingKey, signingAllowUnsigned, json});
+    // The simulated camera (docs/benchmarks.md "Simulated camera and camera rate"), passed on to parkbot-onboard --sim.
+    const QCommandLineOption cameraRate(QStringLiteral("camera-rate"),
+                                        QStringLiteral("Simulated camera frames per second, 1..60 (the mission speed follows it)."),
+                                        QStringLiteral("HZ"));
+    const QCommandLineOption simLook(QStringLiteral("sim-look"),
+                                     QStringLiteral("Simulated lawn: photo, flat or auto (parkbot-onboard --help)."),
+                                     QStringLiteral("LOOK"));
+    const QCommandLineOption capsOnly(QStringLiteral("caps-only"), QStringLiteral("Simulate only bottle caps as litter."));
+    parser.addOptions({cameraRate, simLook, capsOnly});
+    const QCommandLineOption model = trialModelOption(); // trial_model.hpp
+    parser.addOption(model);
     parser.addPositionalArgument(QStringLiteral("FIELD"), QStringLiteral("Field file (GeoJSON, KML, GML, OpenMower)."));
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
@@ -227,6 +247,25 @@ int trialCommand(const QStringList& args)
     }
     if (parser.isSet(paperLocalizer))
         sim.extraArguments << QStringLiteral("--localizer") << QStringLiteral("paper");
+    if (parser.isSet(cameraRate)) {
+        const double hz = parser.value(cameraRate).toDouble(&ok);
+        if (!ok || hz < 1 || hz > 60)
+            return fail(command, QStringLiteral("--camera-rate: '%1' is not a frame rate from 1 to 60").arg(parser.value(cameraRate)),
+                        kExitUsage);
+        sim.extraArguments << QStringLiteral("--camera-rate") << QString::number(hz);
+    }
+    if (parser.isSet(simLook)) {
+        const QString look = parser.value(simLook);
+        if (look != QStringLiteral("photo") && look != QStringLiteral("flat") && look != QStringLiteral("auto"))
+            return fail(command, QStringLiteral("--sim-look: '%1' is not photo, flat or auto").arg(look), kExitUsage);
+        sim.extraArguments << QStringLiteral("--sim-look") << look;
+    }
+    if (parser.isSet(capsOnly))
+        sim.extraArguments << QStringLiteral("--caps-only");
+    QString modelError;
+    const auto expectedModel = applyTrialModel(parser, model, !parser.isSet(link), &sim.extraArguments, &modelError);
+    if (!modelError.isEmpty())
+        return fail(command, modelError, kExitUsage);
     if (parser.isSet(signingAllowUnsigned) && !parser.isSet(signingKey))
         return fail(command, QStringLiteral("--signing-allow-unsigned needs --signing-key FILE"), kExitUsage);
     comms::link::SigningOptions signing;
@@ -294,9 +333,28 @@ int trialCommand(const QStringList& args)
         header.fieldGeoJson = writeFieldDocument(FieldFormat::GeoJson, {field});
         header.softwareVersion = PARKBOT_VERSION_STRING;
         header.robotName = simulated ? "simulated robot" : "robot on " + url.toStdString();
+        header.modelVersion = expectedModel ? expectedModel->describe() : std::string(); // a robot on a link: in the summary
+        header.operatorName = qEnvironmentVariable("USER", qEnvironmentVariable("USERNAME")).toStdString();
+#ifdef Q_OS_UNIX
+        if (header.operatorName.empty()) // a service or container without USER
+            if (const passwd* pw = ::getpwuid(::geteuid()))
+                header.operatorName = pw->pw_name;
+#endif
+        { // the paper's rule as the robot's software runs it by default (the robot does not report it)
+            const perception::DecisionParameters d = autonomy::AutonomyConfig{}.decision;
+            header.thresholdsJson = QJsonDocument(QJsonObject{{QStringLiteral("frame_p"), d.frameThreshold},
+                                                              {QStringLiteral("moving_average"), d.triggerAbove},
+                                                              {QStringLiteral("window"), d.window}})
+                                        .toJson(QJsonDocument::Compact)
+                                        .toStdString();
+        }
         if (recorder.writer())
             recorder.writer()->withStore([&](records::TrialStore& s) {
                 header.fieldVersionId = s.fieldVersionFor(header.fieldName, header.fieldGeoJson, field.area_m2());
+                // The plan the robot runs: the supervisor's, on the field and parameters as sent.
+                header.planId = s.planFor(records::planRecordFor(comms::vehicle::fieldAsTheRobotSeesIt(field), supervisor.stationPlan(),
+                                                                 comms::vehicle::asSentOverMavlink(request.params),
+                                                                 header.fieldVersionId));
             });
         const std::int64_t trialId = recorder.beginTrial(header);
         if (trialId == 0)
@@ -373,7 +431,11 @@ int trialCommand(const QStringList& args)
             if (!why.isEmpty())
                 summary->error += QStringLiteral(" (signing: ") + why + QLatin1Char(')');
         }
-        const QJsonObject result = summaryJson(*summary, trialId);
+        QJsonObject result = summaryJson(*summary, trialId);
+        QString modelWarning;
+        result.insert(QStringLiteral("model"), trialModelJson(summary->statusTexts, expectedModel, &modelWarning));
+        if (!modelWarning.isEmpty())
+            progress(modelWarning);
         recorder.endTrial(trialEnd(*summary, QJsonDocument(result).toJson(QJsonDocument::Compact).toStdString()));
         if (parser.isSet(json))
             printJson(result);

@@ -4,7 +4,9 @@
 qt_add_executable(parkbot-onboard
   main.cpp
   onboard_options.cpp
+  onboard_classifier.cpp
   command_bridge.cpp
+  manual_pickup.cpp
   telemetry_publisher.cpp
   sim_mission_runner.cpp
   bridge_protocol.cpp

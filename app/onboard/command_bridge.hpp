@@ -5,6 +5,7 @@
 //   MAV_CMD_MISSION_START (300): start
 //   MAV_CMD_DO_PAUSE_CONTINUE (193): param1 0 pause, 1 continue
 //   MAV_CMD_USER_1 (31010): param1 1 abort, 2 reset the e-stop
+//   (MAV_CMD_USER_2 (31011), the rake and brush by hand: manual_pickup.hpp)
 // A refused transition answers MAV_RESULT_DENIED; the reason goes out as STATUSTEXT.
 
 #include "parkbot/comms/vehicle/command_receiver.hpp"

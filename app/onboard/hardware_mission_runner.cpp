@@ -37,14 +37,23 @@ HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, cons
     , camera_(options_.camera)
     , telemetry_(endpoint_, link, field_)
     , rtcm_(link)
+    , manualPickup_(endpoint_, pickupHardware())
 {
     clock_.start();
+    telemetry_.setModelReport(classifier_.statusText());
     buildAutonomy();
     // A new fence or planner parameters from the station only while idle: nothing of a mission
     // is lost by starting afresh, and the estimator finds its pose again from the next fixes.
     planning_.setChangeAllowed([this] { return autonomy_->mission().state() == MissionState::Idle; });
     connect(&planning_, &OnboardPlanning::planChanged, this, &HardwareMissionRunner::adoptPlan);
-    installMissionCommands(endpoint_.commands(), [this](mission::Command c) { return autonomy_->command(now_s(), c); });
+    installMissionCommands(endpoint_.commands(), [this](mission::Command c) {
+        if (auto refused = manualPickup_.blocksMission(c)) {
+            report(kWarning, QString::fromStdString(refused->reason));
+            return *refused;
+        }
+        return autonomy_->command(now_s(), c);
+    });
+    manualPickup_.install();
 
     connect(&bridge_, &ActuatorBridge::odometry, this,
             [this](const localization::OdometrySample& s) { autonomy_->addOdometry(s); });
@@ -63,6 +72,7 @@ HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, cons
     connect(&gnss_, &gnss::GnssReceiver::fixReceived, this, &HardwareMissionRunner::onFix);
     // Corrections relayed by the station go to the receiver, whole messages only.
     connect(&rtcm_, &comms::vehicle::RtcmReceiver::rtcm, &gnss_, &gnss::GnssReceiver::writeCorrections);
+    connect(&rtcm_, &comms::vehicle::RtcmReceiver::rtcm, this, [this] { lastLinkRtcm_s_ = now_s(); });
 
     connect(&camera_, &CameraSource::frame, this, [this](const cv::Mat& bgr, quint64) { onFrame(bgr); });
     connect(&camera_, &CameraSource::stopped, this, [this](const QString& m) {
@@ -80,8 +90,28 @@ void HardwareMissionRunner::buildAutonomy()
 {
     autonomy::AutonomyConfig config;
     config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
+    // --camera-rate states the real camera's frame rate: the mission speed follows it.
+    config.follower = autonomy::defaultMissionFollower(options_.cameraRate_hz > 0 ? options_.cameraRate_hz
+                                                                                  : autonomy::kDefaultCameraRate_hz);
     autonomy_ = std::make_unique<autonomy::Autonomy>(field_, planning_.plan().waypoints_local, config,
-                                                     std::make_unique<perception::ColourClassifier>(), bridge_);
+                                                     classifier_.make(), missionRake_);
+}
+
+ManualPickup::Hardware HardwareMissionRunner::pickupHardware()
+{
+    ManualPickup::Hardware h;
+    h.now_s = [this] { return now_s(); };
+    h.missionState = [this] { return autonomy_->mission().state(); };
+    h.drivenByHand = [] { return false; }; // this runner does not obey MANUAL_CONTROL (docs/hardware.md)
+    h.rakeBusy = [this] { return missionRake_.busy(); };
+    h.unavailable = [this] {
+        return bridge_.silent() ? QStringLiteral("actuator bridge silent") : QString(); // STATUSTEXT: 50 bytes
+    };
+    h.startRake = [this](double t_s) { bridge_.start(t_s, {}); }; // the rake works the patch under the camera
+    h.pollRake = [this](double t_s) { return bridge_.poll(t_s); };
+    h.setBrush = [this](bool on) { bridge_.setBrush(on); };
+    h.cycle_s = 6.0; // what the bow-rake takes (docs/simulation.md); only for the progress shown
+    return h;
 }
 
 void HardwareMissionRunner::adoptPlan()
@@ -121,11 +151,14 @@ void HardwareMissionRunner::start()
                                     .arg(QString::fromStdString(field_.name()))
                                     .arg(planning_.plan().waypoints_local.size())
                                     .arg(QString::fromStdString(planning_.plan().report.digest)));
+    endpoint_.statusText(kInfo, classifier_.statusText());
 }
 
 void HardwareMissionRunner::onFix(const gnss::GnssFix& fix)
 {
     const double t = now_s();
+    satellites_ = fix.satellites;
+    correctionAge_s_ = fix.correction_age_s;
     if (const auto local = toLocalizationFix(fix, field_.frame(), t)) {
         lastFix_s_ = t;
         autonomy_->addGnss(*local);
@@ -145,11 +178,20 @@ void HardwareMissionRunner::tick()
     if (endpoint_.stationAlive())
         autonomy_->stationHeartbeat(t);
     const autonomy::DriveCommand command = autonomy_->step(t);
+    // A pickup ended from outside (abort, e-stop) leaves its rake cycle to the bridge; its
+    // result is collected so the rake is free again.
+    if (missionRake_.busy() && autonomy_->mission().state() != MissionState::Picking)
+        if (const auto left = missionRake_.poll(t))
+            report(kInfo, QStringLiteral("the interrupted pickup's rake cycle ended: %1").arg(QString::fromStdString(left->detail)));
+    manualPickup_.poll();
     followEStop();
     bridge_.setDrive(command);
     telemetry_.publishEvents(autonomy_->takeEvents());
     const autonomy::AutonomyStatus status = autonomy_->status();
     telemetry_.updateHeartbeat(status);
+    // Corrections relayed over the link in the last 10 s: the station's; otherwise unknown (the
+    // receiver may have a radio of its own).
+    telemetry_.setReceiverStatus(satellites_, correctionAge_s_, t - lastLinkRtcm_s_ < 10.0 ? 1 : 0);
     telemetry_.publishStatus(status);
     checkDevices(t);
     if (t - lastPlanReport_s_ >= 2.0) {

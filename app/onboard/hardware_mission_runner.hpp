@@ -10,6 +10,8 @@
 
 #include "actuator_bridge.hpp"
 #include "camera_source.hpp"
+#include "manual_pickup.hpp"
+#include "onboard_classifier.hpp"
 #include "onboard_options.hpp"
 #include "onboard_planning.hpp"
 #include "telemetry_publisher.hpp"
@@ -41,6 +43,8 @@ public:
 
 private:
     void buildAutonomy();
+    /// The bridge's rake and brush as the operator's MAV_CMD_USER_2 works them.
+    ManualPickup::Hardware pickupHardware();
     void adoptPlan();
     void tick();
     void onFix(const gnss::GnssFix& fix);
@@ -53,16 +57,19 @@ private:
     double now_s() const { return static_cast<double>(clock_.nsecsElapsed()) * 1e-9; }
 
     OnboardOptions options_;
+    OnboardClassifier classifier_{options_.model}; ///< loaded at boot; throws for a model that cannot load
     Field field_; ///< the plan's field (planning_.field()); its local frame is the estimator's
     QElapsedTimer clock_;
     comms::vehicle::RobotEndpoint endpoint_;
     OnboardPlanning planning_;
     ActuatorBridge bridge_;
+    MissionRakeActuator missionRake_{bridge_}; ///< the bridge's rake as the autonomy holds it
     gnss::GnssReceiver gnss_;
     CameraSource camera_;
     std::unique_ptr<autonomy::Autonomy> autonomy_;
     TelemetryPublisher telemetry_;
     comms::vehicle::RtcmReceiver rtcm_;
+    ManualPickup manualPickup_; ///< MAV_CMD_USER_2: the rake and brush by hand
     QTimer timer_;
 
     QHash<QString, double> lastReported_s_;
@@ -71,6 +78,9 @@ private:
     std::uint64_t gnssBytesSeen_ = 0;
     bool cameraStopped_ = false, cameraQuiet_ = false, gnssQuiet_ = false, gnssNoFix_ = false;
     bool eStopSent_ = false;
+    std::optional<int> satellites_;        ///< of the latest fix (GGA / NAV-PVT)
+    std::optional<double> correctionAge_s_; ///< of the latest fix (GGA field 13), s
+    double lastLinkRtcm_s_ = -1e9;          ///< robot time of the last RTCM relayed over the link
 };
 
 } // namespace parkbot::onboard

@@ -78,8 +78,25 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
     const QCommandLineOption signingAllowUnsigned(
         QStringLiteral("signing-allow-unsigned"),
         QStringLiteral("With --signing-key: still accept unsigned frames (a station without the key may command the robot)."));
+    const QCommandLineOption model(
+        QStringLiteral("model"),
+        QStringLiteral("The trash classifier: an ONNX model file (its .card.json beside it), default (the shipped model) "
+                       "or colour (the colour classifier; the default)."),
+        QStringLiteral("PATH|default|colour"));
     parser.addOptions({help, version, sim, field, gnss, camera, actuator, link, trash, distractors, seed, speedUp, localizer,
                        maxTime, batteryDrain, corrections, exitDone, truthRate, signingKey, signingAllowUnsigned});
+    parser.addOption(model);
+    const QCommandLineOption cameraRate(QStringLiteral("camera-rate"),
+                                        QStringLiteral("Camera frames per second, 1..60; the mission speed follows it "
+                                                       "(0.02 m/s per frame/s, at most 0.6 m/s)."),
+                                        QStringLiteral("HZ"));
+    const QCommandLineOption simLook(QStringLiteral("sim-look"),
+                                     QStringLiteral("Simulated lawn: photo (real grass photos), flat (procedural colours) "
+                                                    "or auto (flat for --model colour, else photo; default)."),
+                                     QStringLiteral("LOOK"));
+    const QCommandLineOption capsOnly(QStringLiteral("caps-only"),
+                                      QStringLiteral("Simulate only bottle caps as litter (small-item recall)."));
+    parser.addOptions({cameraRate, simLook, capsOnly});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -134,6 +151,22 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         }
         o.correctionsFromLink = source == QStringLiteral("link");
     }
+    if (parser.isSet(model)) {
+        o.model = parser.value(model);
+        if (o.model.isEmpty()) {
+            *error = QStringLiteral("--model: expected a model file, default or colour");
+            ok = false;
+        }
+    }
+    o.cameraRate_hz = number(cameraRate, 1, 60, 0, &ok);
+    if (parser.isSet(simLook)) {
+        o.simLook = parser.value(simLook);
+        if (o.simLook != QStringLiteral("photo") && o.simLook != QStringLiteral("flat") && o.simLook != QStringLiteral("auto")) {
+            *error = QStringLiteral("--sim-look %1: expected photo, flat or auto").arg(o.simLook);
+            ok = false;
+        }
+    }
+    o.capsOnly = parser.isSet(capsOnly);
     o.signingKeyFile = parser.value(signingKey);
     o.signingAllowUnsigned = parser.isSet(signingAllowUnsigned);
     if (o.signingAllowUnsigned && o.signingKeyFile.isEmpty()) {
@@ -154,7 +187,7 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         }
         return o;
     }
-    for (const QCommandLineOption* simOnly : {&trash, &distractors, &seed, &speedUp, &maxTime, &batteryDrain, &corrections, &exitDone, &truthRate})
+    for (const QCommandLineOption* simOnly : {&trash, &distractors, &seed, &speedUp, &maxTime, &batteryDrain, &corrections, &exitDone, &truthRate, &simLook, &capsOnly})
         if (parser.isSet(*simOnly)) {
             *error = QStringLiteral("--%1 only applies with --sim").arg(simOnly->names().first());
             return std::nullopt;

@@ -21,6 +21,17 @@ struct OnboardOptions {
     double maxSimTime_s = 7200; ///< the simulation ends here even if the mission has not
     double batteryDrain_percentPerHour = 20.0; ///< the simulated battery
     bool exitWhenDone = false;  ///< quit a few seconds after the mission is done (for scripted trials)
+    /// The classifier (onboard_classifier.hpp): a model file, "default" (the shipped model) or
+    /// "colour" (the colour classifier, the default until the learned default model ships).
+    QString model = QStringLiteral("colour");
+    /// Camera frames per second (sim: the rendered camera; the mission speed follows it,
+    /// autonomy::missionSpeedFor_mps). Default autonomy::kDefaultCameraRate_hz.
+    double cameraRate_hz = 0.0; ///< 0: the default
+    /// The simulated lawn's look (sim_world.hpp WorldParameters::photoGrass): "photo" (tiles of real
+    /// grass photos), "flat" (the older procedural colours the colour classifier was tuned on), or
+    /// "auto": flat for --model colour, photo for a learned model.
+    QString simLook = QStringLiteral("auto");
+    bool capsOnly = false;     ///< sim: only bottle caps as litter (small-item recall)
     /// Where the simulated receiver's corrections come from: the simulator's own base station, or
     /// RTCM the station relays over the link (GPS_RTCM_DATA), as on the real robot.
     bool correctionsFromLink = false;

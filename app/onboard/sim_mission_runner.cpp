@@ -5,6 +5,7 @@
 #include "parkbot/comms/gnss/rtcm3.hpp"
 #include "parkbot/perception/colour_classifier.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -21,6 +22,12 @@ constexpr int kMaxTickWall_ms = 20;   ///< and at most this much wall time per t
 constexpr int kTransitionCopies = 5;  ///< live truth at a wheel stop/start: 0.3^5 = 0.2 % all lost at 30 % loss
 constexpr double kManualSpeed_mps = 0.3;      ///< full stick forward in manual drive
 constexpr double kManualYawRate_radps = 0.8;  ///< full stick sideways in manual drive
+/// Robot seconds a robot put down for its mission stands before the start (docs/simulation.md
+/// "Time"): RTK fixed 3 s after the first corrections, good for the gate 2 s later, margin.
+constexpr double kSettle_s = 8.0;
+/// Wall seconds the mission's clock waits after the start for the station's first heartbeat
+/// (a start can overtake it); then it runs and the link monitor judges as always.
+constexpr double kAwaitStation_s = 3.0;
 
 /// What a receiver accepts as a correction: a whole RTCM3 frame with a good CRC-24Q.
 bool isRtcm3Frame(const QByteArray& m)
@@ -42,25 +49,17 @@ sim::SimWorld makeWorld(const Field& field, const OnboardOptions& o)
     wp.seed = o.seed;
     wp.trashCount = o.trash;
     wp.distractorCount = o.distractors;
+    // "auto": the colour classifier keeps the flat look it was tuned on (on photo grass it calls
+    // most lawn frames trash: docs/benchmarks.md); a learned model sees real grass photos.
+    wp.photoGrass = o.simLook == QStringLiteral("photo") ||
+                    (o.simLook == QStringLiteral("auto") && o.model != QStringLiteral("colour"));
+    wp.capsOnly = o.capsOnly;
     return sim::SimWorld(field, wp);
 }
 
-/// The rig's rake as the autonomy sees it: targets come in the plan's frame.
-class PlanFrameActuator final : public autonomy::PickupActuator {
-public:
-    PlanFrameActuator(autonomy::PickupActuator& rig, std::function<Point2(Point2)> toWorld)
-        : rig_(rig), toWorld_(std::move(toWorld))
-    {
-    }
-    void start(double t_s, Point2 target_m) override { rig_.start(t_s, toWorld_(target_m)); }
-    std::optional<autonomy::PickupOutcome> poll(double t_s) override { return rig_.poll(t_s); }
-
-private:
-    autonomy::PickupActuator& rig_;
-    std::function<Point2(Point2)> toWorld_;
-};
-
 } // namespace
+
+SimMissionRunner::~SimMissionRunner() = default;
 
 SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& field, comms::link::MavlinkLink& link,
                                    QObject* parent)
@@ -73,8 +72,10 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     , telemetry_(endpoint_, link, field_)
     , rtcm_(link)
     , manual_(link, comms::vehicle::kRobotSysid)
+    , manualPickup_(endpoint_, pickupHardware())
 {
     placeRobotAtPlanStart();
+    telemetry_.setModelReport(classifier_.statusText());
     buildAutonomy();
     planning_.setChangeAllowed([this] { return autonomy_->mission().state() == mission::MissionState::Idle; });
     connect(&planning_, &OnboardPlanning::planChanged, this, &SimMissionRunner::adoptPlan);
@@ -84,10 +85,31 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
                 rig_->correctionsArrived();
         });
     }
-    installMissionCommands(endpoint_.commands(),
-                           [this](mission::Command c) { return autonomy_->command(rig_->now_s(), c); });
+    installMissionCommands(endpoint_.commands(), [this](mission::Command c) {
+        if (auto refused = manualPickup_.blocksMission(c)) {
+            endpoint_.statusText(4, QString::fromStdString(refused->reason));
+            return *refused;
+        }
+        return executeCommand(c);
+    });
+    manualPickup_.install();
     timer_.setInterval(kTickInterval_ms);
     connect(&timer_, &QTimer::timeout, this, &SimMissionRunner::tick);
+}
+
+ManualPickup::Hardware SimMissionRunner::pickupHardware()
+{
+    ManualPickup::Hardware h;
+    h.now_s = [this] { return rig_->now_s(); };
+    h.missionState = [this] { return autonomy_->mission().state(); };
+    h.drivenByHand = [this] { return manual_.axes().moving(); };
+    h.rakeBusy = [this] { return actuator_->busy(); };
+    // The simulation stops stepping once the trial is over: a cycle would never end.
+    h.unavailable = [this] { return ended_ ? QStringLiteral("the simulated trial has ended") : QString(); };
+    h.startRake = [this](double t_s) { rig_->start(t_s, {}); }; // the rig rakes under the patch
+    h.pollRake = [this](double t_s) { return rig_->poll(t_s); };
+    h.cycle_s = sim::RigParameters{}.rake.cycle_s;
+    return h;
 }
 
 void SimMissionRunner::placeRobotAtPlanStart()
@@ -97,14 +119,20 @@ void SimMissionRunner::placeRobotAtPlanStart()
     // a plan that starts elsewhere before any mission ran (the robot is carried, not driven; a
     // fence rounded to degE7 can move the start by a cell). The simulated clock starts afresh.
     const auto& path = planning_.plan().waypoints_local;
+    placeRobot(planToWorld(path[0]), std::atan2(path[1].y - path[0].y, path[1].x - path[0].x));
+    handDriven_ = false;
+}
+
+void SimMissionRunner::placeRobot(Point2 world_m, double yaw_rad)
+{
     sim::RigParameters rp;
     rp.seed = options_.seed;
     rp.batteryDrain_percentPerHour = options_.batteryDrain_percentPerHour;
-    const double yaw0 = std::atan2(path[1].y - path[0].y, path[1].x - path[0].x);
-    rig_ = std::make_unique<sim::SimRig>(makeWorld(worldField_, options_), rp, planToWorld(path[0]), yaw0);
+    rp.cameraRate_hz = options_.cameraRate_hz > 0 ? options_.cameraRate_hz : autonomy::kDefaultCameraRate_hz;
+    rig_ = std::make_unique<sim::SimRig>(makeWorld(worldField_, options_), rp, world_m, yaw_rad);
     if (options_.correctionsFromLink)
         rig_->setCorrections(false);
-    actuator_ = std::make_unique<PlanFrameActuator>(*rig_, [this](Point2 p) { return planToWorld(p); });
+    actuator_ = std::make_unique<MissionRakeActuator>(*rig_, [this](Point2 p) { return planToWorld(p); });
     metrics_ = {};
 }
 
@@ -112,8 +140,54 @@ void SimMissionRunner::buildAutonomy()
 {
     autonomy::AutonomyConfig config;
     config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
+    // The mission speed follows the camera's frame rate (the rule's 10 frames in view).
+    config.follower = autonomy::defaultMissionFollower(options_.cameraRate_hz > 0 ? options_.cameraRate_hz
+                                                                                  : autonomy::kDefaultCameraRate_hz);
     autonomy_ = std::make_unique<autonomy::Autonomy>(field_, planning_.plan().waypoints_local, config,
-                                                     std::make_unique<perception::ColourClassifier>(), *actuator_);
+                                                     classifier_.make(), *actuator_);
+}
+
+mission::Transition SimMissionRunner::executeCommand(mission::Command c)
+{
+    // The first start puts the robot down afresh so that nothing of its wait (wall time) reaches
+    // the mission; the start is then applied at robot time kSettle_s of the new clock.
+    if (c == mission::Command::Start && missionStart_s_ < 0 &&
+        autonomy_->mission().state() == mission::MissionState::Armed && putDownForMission()) {
+        const mission::Transition t = autonomy_->command(rig_->now_s(), c);
+        if (t.accepted) {
+            missionStart_s_ = rig_->now_s();
+            awaitingStation_ = !endpoint_.stationAlive();
+            awaitingSince_s_ = static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
+            if (debug_ && awaitingStation_)
+                qWarning("t %.2f started before the station's first heartbeat: the clock waits for it", rig_->now_s());
+        }
+        return t;
+    }
+    return autonomy_->command(rig_->now_s(), c); // applied between two steps, at the last step's time
+}
+
+bool SimMissionRunner::putDownForMission()
+{
+    // Relayed corrections arrive in wall time (the receiver's state is theirs), and litter raked
+    // by hand is gone: either robot starts as it stands.
+    const sim::TrialScore before = rig_->score();
+    if (options_.correctionsFromLink || before.picked > 0 || before.distractorsPicked > 0)
+        return false;
+    telemetry_.publishEvents(autonomy_->takeEvents()); // the arm's report, from the robot that heard it
+    const sim::RobotTruth where = rig_->truth();
+    if (handDriven_) // where the operator drove it, still
+        placeRobot(where.position_m, where.yaw_rad);
+    else
+        placeRobotAtPlanStart();
+    buildAutonomy();
+    settling_ = true;
+    while (rig_->now_s() + 1e-9 < kSettle_s)
+        stepOnce();
+    settling_ = false;
+    autonomy_->command(rig_->now_s(), mission::Command::Arm);
+    autonomy_->takeEvents(); // the station saw this robot armed already
+    command_ = {};
+    return true;
 }
 
 void SimMissionRunner::adoptPlan()
@@ -147,6 +221,7 @@ void SimMissionRunner::start()
                                 .arg(QString::fromStdString(worldField_.name()))
                                 .arg(planning_.plan().waypoints_local.size())
                                 .arg(QString::fromStdString(planning_.plan().report.digest)));
+    endpoint_.statusText(6, classifier_.statusText());
 }
 
 void SimMissionRunner::tick()
@@ -168,12 +243,21 @@ void SimMissionRunner::tick()
     const bool linkHold = (autonomy_->mission().failsafes() & static_cast<std::uint32_t>(mission::Failsafe::LinkLost)) != 0;
     const double k = waiting || linkHold ? 1.0 : options_.speedUp;
     simBudget_s_ = k > 0 ? std::min(simBudget_s_ + dWall_s * k, 10.0) : 1e300;
+    if (awaitingStation_ && (endpoint_.stationAlive() || wall_s - awaitingSince_s_ > kAwaitStation_s))
+        awaitingStation_ = false;
+    if (awaitingStation_) { // started, the clock stands until the station is heard
+        telemetry_.publishEvents(autonomy_->takeEvents());
+        telemetry_.updateHeartbeat(autonomy_->status());
+        simBudget_s_ = 0;
+    }
     const double step_s = sim::RigParameters{}.step_s;
     // At most kMaxTickWall_ms of stepping per tick: the link (commands, the e-stop) is served
     // at least that often however far the simulation lags its speed-up.
     QElapsedTimer busy;
     busy.start();
-    for (int i = 0; i < kMaxStepsPerTick && simBudget_s_ >= step_s && busy.elapsed() < kMaxTickWall_ms; ++i) {
+    for (int i = 0; !awaitingStation_ && i < kMaxStepsPerTick && simBudget_s_ >= step_s &&
+                    busy.elapsed() < kMaxTickWall_ms;
+         ++i) {
         if (!stepOnce())
             break;
         simBudget_s_ -= step_s;
@@ -191,8 +275,7 @@ void SimMissionRunner::tick()
         lastPlanReport_s_ = wall_s;
     }
     const auto state = autonomy_->mission().state();
-    const bool timeUp = missionStart_s_ >= 0 && rig_->now_s() - missionStart_s_ >= options_.maxSimTime_s;
-    if ((state == mission::MissionState::Done || timeUp) && doneAt_s_ < 0) {
+    if (ended_ && doneAt_s_ < 0) {
         doneAt_s_ = wall_s;
         reportTruth();
         truthReports_ = 1;
@@ -207,13 +290,13 @@ void SimMissionRunner::tick()
 
 bool SimMissionRunner::stepOnce()
 {
-    if (doneAt_s_ >= 0)
+    if (ended_)
         return false; // the trial is over: the robot stands still and reports
     const sim::RigSamples s = rig_->step(command_.speed_mps, command_.yawRate_radps);
     const double t = rig_->now_s();
     // The link's health is judged in wall time by the endpoint (a real radio); the autonomy's
     // monitor sees it as heartbeats on the simulation clock.
-    if (endpoint_.stationAlive())
+    if (settling_ || endpoint_.stationAlive()) // a robot being put down has just heard the station
         autonomy_->stationHeartbeat(t);
     autonomy_->addGyro(s.gyro);
     autonomy_->addOdometry(s.odometry);
@@ -226,7 +309,18 @@ bool SimMissionRunner::stepOnce()
         autonomy_->addFrame(t, rig_->renderFrame());
     autonomy_->batteryLevel(t, s.battery_percent);
     command_ = autonomy_->step(t);
+    // A pickup ended from outside (abort, e-stop) leaves its rake cycle to finish by itself;
+    // until it is polled the rig keeps the wheels locked.
+    if (actuator_->busy() && autonomy_->mission().state() != mission::MissionState::Picking)
+        if (const auto left = actuator_->poll(t))
+            endpoint_.statusText(6, QStringLiteral("the interrupted pickup's rake cycle ended: %1")
+                                        .arg(QString::fromStdString(left->detail)));
+    manualPickup_.poll();
     applyManualDrive();
+    if (settling_) { // put down afresh: nothing of the settle is news for the station
+        autonomy_->takeEvents();
+        return true;
+    }
     if (options_.truthRate_Hz > 0) { // the wheels' stop and start go out at once (e-stop latency)
         const bool moving = command_.speed_mps != 0.0 || command_.yawRate_radps != 0.0;
         if (moving != liveMoving_ || static_cast<int>(autonomy_->mission().state()) != liveState_)
@@ -251,8 +345,31 @@ bool SimMissionRunner::stepOnce()
     const autonomy::AutonomyStatus status = autonomy_->status();
     metrics_.add(status, worldToPlan(rig_->truth().position_m), planning_.plan().waypoints_local);
     telemetry_.updateHeartbeat(status);
+    const double age_s = rig_->receiver().correctionAge_s(t);
+    telemetry_.setReceiverStatus(simulatedSatellites(t, status.fix),
+                                 age_s < 1e6 ? std::optional<double>(age_s) : std::nullopt, // 1e6: none ever
+                                 options_.correctionsFromLink ? 1 : 2);
     telemetry_.publishStatus(status);
+    // The trial ends at the step the mission is done (or its time is up), not at the end of a
+    // tick: how many steps a tick runs is the wall clock's business.
+    if (status.state == mission::MissionState::Done ||
+        (missionStart_s_ >= 0 && t - missionStart_s_ >= options_.maxSimTime_s)) {
+        ended_ = true;
+        return false;
+    }
     return true;
+}
+
+int SimMissionRunner::simulatedSatellites(double t_s, localization::FixType fix)
+{
+    // The simulator has no sky: an open-sky multi-constellation receiver in a park uses 14 to 22
+    // satellites, changing by one every 20-40 s as they rise and set (an assumption for the
+    // display; the fix model does not depend on it). No solution: none used.
+    if (t_s >= nextSatelliteChange_s_) {
+        satellites_ = std::clamp(satellites_ + (satelliteRandom_.chance(0.5) ? 1 : -1), 14, 22);
+        nextSatelliteChange_s_ = t_s + satelliteRandom_.uniform(20.0, 40.0);
+    }
+    return fix == localization::FixType::None ? 0 : satellites_;
 }
 
 void SimMissionRunner::applyManualDrive()
@@ -263,6 +380,7 @@ void SimMissionRunner::applyManualDrive()
     const auto axes = manual_.axes();
     if (!axes.moving())
         return;
+    handDriven_ = true;
     command_.speed_mps = axes.forward * kManualSpeed_mps;
     command_.yawRate_radps = -axes.turnRight * kManualYawRate_radps; // right = clockwise = negative ENU yaw rate
 }

@@ -3,6 +3,7 @@
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace parkbot::onboard {
@@ -62,6 +63,15 @@ TelemetryPublisher::TelemetryPublisher(comms::vehicle::RobotEndpoint& endpoint, 
     rates.setDefault(msg::NavControllerOutput::kId, 500000);
     rates.setDefault(msg::SysStatus::kId, 1000000);
     rates.setDefault(msg::MissionCurrent::kId, 1000000);
+    rates.setDefault(msg::ParkbotGnssStatus::kId, 1000000);
+}
+
+void TelemetryPublisher::setReceiverStatus(std::optional<int> satellites, std::optional<double> correctionAge_s,
+                                           std::uint8_t source)
+{
+    satellites_ = satellites;
+    correctionAge_s_ = correctionAge_s;
+    correctionSource_ = source;
 }
 
 GeoPoint TelemetryPublisher::toGeo(Point2 p) const { return field_.frame().toGeo2(p); }
@@ -86,8 +96,15 @@ void TelemetryPublisher::publishStatus(const autonomy::AutonomyStatus& s)
     gps.h_acc = static_cast<std::uint32_t>(std::lround(s.gnssHAcc_m * 1000));
     gps.eph = static_cast<std::uint16_t>(std::min(65535.0, s.gnssHAcc_m * 100));
     gps.epv = 65535;
-    gps.satellites_visible = 255;
+    gps.satellites_visible = satellites_ ? static_cast<std::uint8_t>(std::clamp(*satellites_, 0, 254)) : 255;
     endpoint_.sendTelemetry(gps);
+
+    msg::ParkbotGnssStatus corrections;
+    corrections.time_usec = gps.time_usec;
+    if (correctionAge_s_ && *correctionAge_s_ >= 0)
+        corrections.correction_age_ms = static_cast<std::uint32_t>(std::min(4.0e9, std::round(*correctionAge_s_ * 1000.0)));
+    corrections.correction_source = correctionSource_;
+    endpoint_.sendTelemetry(corrections);
 
     msg::NavControllerOutput nav;
     nav.xtrack_error = static_cast<float>(s.crossTrack_m);
@@ -136,6 +153,8 @@ void TelemetryPublisher::publish(const autonomy::MissionChange& e)
     else if (t.from != t.to)
         endpoint_.statusText(t.to == MissionState::Holding || t.to == MissionState::EStopped ? 2 : 6,
                              QString::fromStdString(mission::missionStateName(t.to) + ": " + t.reason));
+    if (t.accepted && t.to == MissionState::Armed && t.from != MissionState::Armed && !modelReport_.isEmpty())
+        endpoint_.statusText(6, modelReport_); // MAV_SEVERITY_INFO
 }
 
 void TelemetryPublisher::publish(const autonomy::FrameVerdict& e)

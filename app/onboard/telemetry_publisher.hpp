@@ -8,6 +8,8 @@
 #include "parkbot/comms/vehicle/robot_endpoint.hpp"
 #include "parkbot/field/field.hpp"
 
+#include <optional>
+
 namespace parkbot::onboard {
 
 /// The robot's own HEARTBEAT before any state is known: a generic ground rover with custom modes
@@ -21,8 +23,16 @@ public:
     void publishStatus(const autonomy::AutonomyStatus& status);
     /// Everything the autonomy queued since the last call.
     void publishEvents(const std::vector<autonomy::AutonomyEvent>& events);
+    /// What the GNSS receiver says beyond the fix the autonomy uses: satellites in the solution
+    /// (GPS_RAW_INT satellites_visible; empty: unknown, sent as 255) and the age of its newest
+    /// corrections, s (PARKBOT_GNSS_STATUS; empty: none received or unknown). source: 1 relayed
+    /// by the station, 2 the robot's own (docs/protocol.md).
+    void setReceiverStatus(std::optional<int> satellites, std::optional<double> correctionAge_s, std::uint8_t source);
     /// The heartbeat's mode and state follow the mission.
     void updateHeartbeat(const autonomy::AutonomyStatus& status);
+    /// The STATUSTEXT naming the classifier (OnboardClassifier::statusText), sent again at every
+    /// arming: by then the station listens, and each trial's record gets it (docs/protocol.md).
+    void setModelReport(const QString& text) { modelReport_ = text; }
 
 private:
     void publish(const autonomy::MissionChange& e);
@@ -36,7 +46,11 @@ private:
     comms::vehicle::ImageSender images_;
     const Field& field_;
     Point2 lastPatch_m_;
+    std::optional<int> satellites_;
+    std::optional<double> correctionAge_s_;
+    std::uint8_t correctionSource_ = 0;
     std::uint16_t nextThumbnailId_ = 1;
+    QString modelReport_;
 };
 
 } // namespace parkbot::onboard

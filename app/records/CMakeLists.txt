@@ -8,6 +8,8 @@ add_library(parkbot_records STATIC
   record_writer.cpp
   sqlite_trial_reads.cpp
   sqlite_trial_store.cpp
+  plan_records.cpp
+  include/parkbot/records/plan_record.hpp
   trial_export.cpp
   trial_recorder.cpp
   include/parkbot/records/trial_recorder.hpp

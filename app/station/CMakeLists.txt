@@ -5,10 +5,12 @@ add_library(parkbot_station STATIC
   station.hpp
   station_live.cpp
   station_live.hpp
+  station_review.cpp
+  station_review.hpp
 )
 target_compile_definitions(parkbot_station PRIVATE PARKBOT_VERSION_STRING="${PROJECT_VERSION}")
 target_include_directories(parkbot_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkbot_station PUBLIC parkbot_ui parkbot_comms parkbot_records parkbot_records_mavlink Qt6::Widgets)
+target_link_libraries(parkbot_station PUBLIC parkbot_ui parkbot_ui_review parkbot_comms parkbot_records parkbot_records_mavlink Qt6::Widgets)
 set_target_properties(parkbot_station PROPERTIES AUTOMOC ON)
 parkbot_set_warnings(parkbot_station)
 

@@ -46,8 +46,9 @@ int main(int argc, char* argv[])
     const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Start the simulated robot (parkbot-onboard --sim) on loopback UDP, plan, upload and run the field by itself, record the trial, then leave the operator in control."));
     const QCommandLineOption demoField(QStringLiteral("field"), QStringLiteral("The demo's field (default: the paper's trial field)."), QStringLiteral("FIELD"));
     const QCommandLineOption speedUp(QStringLiteral("speed-up"), QStringLiteral("The demo robot's clock against real time (default: the paper field in about two minutes)."), QStringLiteral("K"));
+    const QCommandLineOption review(QStringLiteral("review"), QStringLiteral("Open the review of the recorded trials (File > Review trials...) at start, on the latest trial."));
     const QCommandLineOption language(QStringLiteral("language"), QStringLiteral("The interface language: en, de or es (default: the system's)."), QStringLiteral("LANG"));
-    for (const auto& o : {db, link, background, signingKey, demo, demoField, speedUp, language})
+    for (const auto& o : {db, link, background, signingKey, demo, demoField, speedUp, review, language})
         parser.addOption(o);
     parser.process(app);
 
@@ -68,6 +69,7 @@ int main(int argc, char* argv[])
     options.background = parser.value(background);
     options.signingKeyPath = parser.value(signingKey);
     options.demo = parser.isSet(demo);
+    options.openReview = parser.isSet(review);
     if (parser.isSet(speedUp)) {
         bool ok = false;
         options.demoSpeedUp = parser.value(speedUp).toDouble(&ok);

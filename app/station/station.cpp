@@ -1,6 +1,7 @@
 #include "station.hpp"
 
 #include "station_live.hpp"
+#include "station_review.hpp"
 
 #include "parkbot/core/error.hpp"
 #include "parkbot/records/database.hpp"
@@ -173,6 +174,7 @@ void Station::buildMenus()
     bar->addAction(editor_->cancelEditsAction());
     bar->addAction(editor_->undoAction());
     bar->addAction(editor_->redoAction());
+    review_ = new StationReview(*window_, options_.databasePath.isEmpty() ? defaultDatabasePath() : options_.databasePath, this); // File > Review trials...
 }
 
 void Station::fieldValidityChanged()
@@ -369,6 +371,8 @@ bool Station::start(QString* error)
         window_->show();
     else
         window_->showMaximized();
+    if (options_.openReview)
+        review_->openLatestTrial(); // no trial yet: the (empty) table
     if (options_.demo) {
         live_->startDemo(options_.fieldPath, options_.demoSpeedUp);
         return true;

@@ -34,6 +34,7 @@ class MessagesPanel;
 namespace parkbot::station {
 
 class StationLive;
+class StationReview;
 
 struct StationOptions {
     QString fieldPath;     ///< a field file to open (and plan) at start; empty: none
@@ -43,6 +44,7 @@ struct StationOptions {
     QString signingKeyPath; ///< MAVLink signing key file for the link
     bool demo = false;     ///< start parkbot-onboard --sim and run the field by itself
     double demoSpeedUp = 0; ///< the demo's speed-up; 0: one that ends the paper field in ~2 min
+    bool openReview = false; ///< open the review of recorded trials at start (File > Review trials...)
 };
 
 /// GenericDataLocation/parkbot/records.db, the same default as `parkbot trial`.
@@ -76,6 +78,7 @@ signals:
     void stationEvent(int severity, const QString& text);
 
 private:
+    StationReview* review_ = nullptr; // File > Review trials... (child of this)
     void buildPart1();
     void buildMenus();
     void arrangeDocks();

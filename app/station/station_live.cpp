@@ -16,6 +16,7 @@
 #include "parkbot/core/error.hpp"
 #include "parkbot/field/field_io.hpp"
 #include "parkbot/mission/mission_state_machine.hpp"
+#include "parkbot/perception/model_identity.hpp"
 #include "parkbot/records/mavlink/link_recorder.hpp"
 #include "parkbot/records/record_writer.hpp"
 #include "parkbot/records/trial_recorder.hpp"
@@ -106,17 +107,20 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
     live_->run().setRecordHooks(ui::live::recordTrialsIn(*recorder_, QStringLiteral(PARKBOT_VERSION_STRING),
                                                          [this](records::TrialHeader& h) {
         h.robotName = live_->connection().url().toStdString();
+        h.modelVersion = robotModel_.toStdString(); // empty: the robot has not named its model
         if (auto* v = live_->connection().activeVehicle())
             h.robotSysid = v->sysid();
         if (recorder_->writer() && field_)
             recorder_->writer()->withStore([&](records::TrialStore& s) {
                 h.fieldVersionId = s.fieldVersionFor(h.fieldName, h.fieldGeoJson, field_->area_m2());
             });
-    }));
+    }, &live_->run())); // and the plan the robot runs
 }
 
 StationLive::~StationLive()
 {
+    // A trial under way ends as the operator left it, not "interrupted" (the robot is told to abort).
+    live_->run().stationClosing(tr("station closed"));
     if (demo_) {
         demo_->disconnect(this); // its last words would go to panels being torn down
         demo_->stop();
@@ -306,6 +310,11 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
     connect(m, &comms::station::RobotMonitor::snapshotChanged, status_, &ui::live::StatusPanel::setSnapshot);
     connect(m, &comms::station::RobotMonitor::snapshotChanged, this, &StationLive::onSnapshot);
     connect(m, &comms::station::RobotMonitor::statusText, &messages_, &ui::livemap::MessagesPanel::addRobotStatusText);
+    // The classifier the robot says it runs ("model NAME sha256:..."), for the trial's row.
+    connect(m, &comms::station::RobotMonitor::statusText, this, [this](int, const QString& text) {
+        if (const auto model = perception::parseModelStatusText(text.toStdString()))
+            robotModel_ = QString::fromStdString(model->describe());
+    });
     connect(m, &comms::station::RobotMonitor::linkLost, this, [this] {
         coverage_->breakSweep();
         report(kError, tr("Link lost: no frame from the robot for %1 s").arg(comms::station::RobotMonitor::kSilence_ms / 1000.0));

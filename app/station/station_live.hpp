@@ -118,6 +118,7 @@ private:
     int missionState_ = -1;
     double lastPoseTime_s_ = -1;
     QHash<int, double> detectionTime_s_;
+    QString robotModel_; ///< the model the active robot reported (STATUSTEXT), "" none
 };
 
 } // namespace parkbot::station

@@ -74,5 +74,11 @@
       <field type="uint32_t" name="free_cells">Free cells of the plan.</field>
       <field type="uint8_t[32]" name="digest">The planner digest as 16 ASCII hex digits, zero padded.</field>
     </message>
+    <message id="52005" name="PARKBOT_GNSS_STATUS">
+      <description>How fresh the RTK corrections of the robot's GNSS receiver are (no standard message carries this for the primary receiver; GPS_RAW_INT gives fix type and satellites).</description>
+      <field type="uint64_t" name="time_usec" units="us">Time of the receiver's latest solution, since robot boot.</field>
+      <field type="uint32_t" name="correction_age_ms" units="ms">Age of the newest corrections the receiver has, UINT32_MAX none received or unknown.</field>
+      <field type="uint8_t" name="correction_source">0 unknown, 1 relayed by the station (GPS_RTCM_DATA), 2 the robot's own (the receiver's radio; in simulation the simulator's base station).</field>
+    </message>
   </messages>
 </mavlink>

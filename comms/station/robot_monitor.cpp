@@ -108,6 +108,12 @@ void RobotMonitor::onFrame(const mavlink::Frame& f)
             snap_.satellites = m->satellites_visible == 255 ? -1 : m->satellites_visible;
         }
         break;
+    case msg::ParkbotGnssStatus::kId:
+        if (auto m = mavlink::decode<msg::ParkbotGnssStatus>(f)) {
+            snap_.correctionAge_s = m->correction_age_ms == msg::ParkbotGnssStatus::kAgeUnknown ? -1.0 : m->correction_age_ms / 1000.0;
+            snap_.correctionSource = m->correction_source;
+        }
+        break;
     case msg::SysStatus::kId:
         if (auto m = mavlink::decode<msg::SysStatus>(f)) {
             snap_.battery_pct = m->battery_remaining < 0 ? -1.0 : m->battery_remaining;

@@ -36,6 +36,7 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
         return;
     disconnect(stateConnection_);
     disconnect(transmitConnection_);
+    disconnect(progressConnection_);
     delete preparation_;
     preparation_ = nullptr;
     estopSender_.reset();
@@ -56,6 +57,13 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
         report(QStringLiteral("estop"), CommandState::Pending, attempt, -1, tr("sent"));
     });
     stateConnection_ = connect(v, &vehicle::VehicleSession::stateChanged, this, &RunController::onVehicleState);
+    // A command the robot answers IN_PROGRESS (the rake cycle) stays pending with its progress.
+    progressConnection_ = connect(&v->commands(), &vehicle::CommandSender::progress, this,
+                                  [this](quint64 id, std::uint16_t, int percent) {
+                                      const auto k = keyOf_.find(id);
+                                      if (k != keyOf_.end())
+                                          report(k->second, CommandState::Pending, 1, -1, tr("in progress, %1 %").arg(percent));
+                                  });
     transmitConnection_ = connect(&v->commands(), &vehicle::CommandSender::transmitted, this,
                                   [this](quint64 id, std::uint16_t, int attempt) {
                                       const auto k = keyOf_.find(id);
@@ -68,8 +76,11 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
 bool RunController::setField(const Field& field, const planning::PlannerParams& params, QString* error)
 {
     try {
-        auto plan = std::make_unique<planning::CoveragePlan>(
-            planning::planCoverage(vehicle::fieldAsTheRobotSeesIt(field), vehicle::asSentOverMavlink(params)));
+        Field robotField = vehicle::fieldAsTheRobotSeesIt(field);
+        const planning::PlannerParams robotParams = vehicle::asSentOverMavlink(params);
+        auto plan = std::make_unique<planning::CoveragePlan>(planning::planCoverage(robotField, robotParams));
+        plannedField_ = std::move(robotField);
+        plannedParams_ = robotParams;
         field_ = field;
         params_ = params;
         plan_ = std::move(plan);
@@ -110,6 +121,12 @@ void RunController::upload()
         return report(key, CommandState::Failed, 0, -1, tr("no field loaded"));
     delete preparation_;
     setUploaded(false, false);
+    // A run is a trial from its upload on: the parameters, the fence and every command after
+    // them are recorded in it. A trial opened by an earlier upload that never started ends here.
+    if (trialId_ && !runStarted_)
+        endTrial(QStringLiteral("aborted"), tr("not started: replaced by a new upload"));
+    if (!trialId_)
+        openTrial();
     preparation_ = new RobotPreparation(*link_, *vehicle_, *field_, params_, plan_->report.digest,
                                         plan_->waypoints_local.size(), kDigestWait_s, this);
     auto* clock = new QElapsedTimer;
@@ -129,6 +146,8 @@ void RunController::upload()
             setUploaded(false, false);
             report(key, CommandState::Failed, 1, ms, error);
             emit message(3, tr("Upload failed: %1").arg(error));
+            if (trialId_ && !runStarted_)
+                endTrial(QStringLiteral("failed"), tr("upload failed: %1").arg(error));
         }
     });
     preparation_->start();
@@ -141,18 +160,19 @@ void RunController::send(const QString& key, std::uint16_t command, std::initial
     auto done = [this, key](const vehicle::CommandOutcome& o) {
         const double ms = o.elapsed_s * 1000.0;
         if (o.success()) {
-            report(key, CommandState::Acknowledged, o.attempts, ms, tr("accepted"));
+            // What the pickup hardware did (MAV_CMD_USER_2, result_param2: docs/protocol.md).
+            const QString detail = key == QStringLiteral("rake")    ? (o.resultParam2 ? tr("cycle done, an item in the bin")
+                                                                                       : tr("cycle done, nothing picked"))
+                                   : key == QStringLiteral("brush") ? (o.resultParam2 ? tr("brush on") : tr("brush off"))
+                                                                    : tr("accepted");
+            report(key, CommandState::Acknowledged, o.attempts, ms, detail);
             if (o.attempts == 1)
                 emit roundTrip(ms);
-            if (key == QStringLiteral("start") && !trialId_ && hooks_.begin && field_) {
-                try {
-                    trialId_ = hooks_.begin(QString::fromStdString(field_->name()),
-                                            QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field_})));
-                    pendingOutcome_.clear();
-                    emit trialStarted(trialId_);
-                } catch (const Error& e) {
-                    emit message(3, tr("The trial could not be recorded: %1").arg(QString::fromUtf8(e.what())));
-                }
+            if (key == QStringLiteral("start")) {
+                if (!trialId_) // started without an upload from here (the robot had the field)
+                    openTrial();
+                runStarted_ = trialId_ != 0;
+                pendingOutcome_.clear();
             }
         } else {
             const QString why = o.acked ? tr("refused by the robot (%1)").arg(QString::fromLatin1(vehicle::mavResultName(o.result)))
@@ -225,16 +245,49 @@ void RunController::onVehicleState(const vehicle::VehicleState& s)
         endTrial(pendingOutcome_.isEmpty() ? QStringLiteral("aborted") : pendingOutcome_);
 }
 
-void RunController::endTrial(const QString& outcome)
+void RunController::openTrial()
+{
+    if (!hooks_.begin || !field_)
+        return;
+    try {
+        trialId_ = hooks_.begin(QString::fromStdString(field_->name()),
+                                QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field_})));
+        runStarted_ = false;
+        pendingOutcome_.clear();
+        emit trialStarted(trialId_);
+    } catch (const Error& e) {
+        trialId_ = 0;
+        emit message(3, tr("The trial could not be recorded: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void RunController::stationClosing(const QString& note)
+{
+    if (!trialId_)
+        return;
+    // A robot left running unsupervised would only stop at its link-loss hold: tell it to
+    // abort (one transmission; there is no event loop left for resends).
+    // (The heartbeat's mode may still say idle or armed just after the start: only an ended
+    // run is left alone; an idle robot refuses the abort harmlessly.)
+    if (vehicle_ && link_ && runStarted_ && lastMode_ != static_cast<std::uint32_t>(MissionState::Done) &&
+        lastMode_ != static_cast<std::uint32_t>(MissionState::EStopped))
+        send(QStringLiteral("abort"), cmd::kUser1, {kUserAbort});
+    endTrial(QStringLiteral("aborted"), note);
+}
+
+void RunController::endTrial(const QString& outcome, const QString& error)
 {
     const qint64 id = trialId_;
     trialId_ = 0;
+    runStarted_ = false;
     if (!id)
         return;
     if (hooks_.end) {
         QJsonObject summary{{QStringLiteral("outcome"), outcome},
                             {QStringLiteral("digest"), stationDigest()},
                             {QStringLiteral("started_from"), QStringLiteral("parkbot-station")}};
+        if (!error.isEmpty())
+            summary.insert(QStringLiteral("error"), error);
         try {
             hooks_.end(id, outcome, summary);
         } catch (const Error& e) {

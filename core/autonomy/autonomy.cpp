@@ -35,13 +35,21 @@ std::vector<std::uint8_t> thumbnail(const cv::Mat& frame)
 
 } // namespace
 
-guidance::FollowerParameters defaultMissionFollower()
+double missionSpeedFor_mps(double cameraRate_hz)
+{
+    if (!(cameraRate_hz >= 1.0 && cameraRate_hz <= 60.0))
+        throw Error("mission: camera rate " + std::to_string(cameraRate_hz) + " frames/s must be 1..60");
+    return std::min(0.6, 0.02 * cameraRate_hz); // 0.6 m/s: the simulated body's (and a rake robot's) limit
+}
+
+guidance::FollowerParameters defaultMissionFollower(double cameraRate_hz)
 {
     guidance::FollowerParameters p;
-    p.cruiseSpeed_mps = 0.2;
-    // The patch centre is 0.45 m out: at 0.5 rad/s it sweeps 0.23 m/s, so litter the turn
-    // passes over stays in view for the rule's 10 frames (at 1 rad/s it would not).
-    p.pointTurnMaxYawRate_radps = 0.5;
+    p.cruiseSpeed_mps = missionSpeedFor_mps(cameraRate_hz);
+    // The patch centre is 0.45 m out: at 0.5 rad/s it sweeps 0.23 m/s, so at 10 frames/s litter
+    // the turn passes over stays in view for the rule's 10 frames (at 1 rad/s it would not);
+    // faster cameras allow faster turns in proportion.
+    p.pointTurnMaxYawRate_radps = std::min(1.0, 0.5 * cameraRate_hz / 10.0);
     return p;
 }
 

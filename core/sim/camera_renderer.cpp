@@ -1,6 +1,8 @@
 #include "parkbot/sim/camera_renderer.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/sim/item_sprites.hpp"
+#include "parkbot/sim/patch_compositor.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -8,21 +10,6 @@
 #include <cmath>
 
 namespace parkbot::sim {
-
-namespace {
-
-bool insideItem(const WorldItem& item, Point2 p)
-{
-    const Point2 d = p - item.position_m;
-    const double c = std::cos(item.yaw_rad), s = std::sin(item.yaw_rad);
-    const double u = c * d.x + s * d.y, v = -s * d.x + c * d.y; // item frame
-    const double hu = 0.5 * item.length_m, hv = 0.5 * item.width_m;
-    if (item.shape == ItemShape::Ellipse)
-        return (u * u) / (hu * hu) + (v * v) / (hv * hv) <= 1.0;
-    return std::abs(u) <= hu && std::abs(v) <= hv;
-}
-
-} // namespace
 
 CameraRenderer::CameraRenderer(const CameraParameters& parameters, RandomSource random)
     : p_(parameters)
@@ -37,6 +24,16 @@ Point2 CameraRenderer::patchCentre_m(const RobotTruth& robot) const
     return robot.position_m + p_.lookAhead_m * Point2{std::cos(robot.yaw_rad), std::sin(robot.yaw_rad)};
 }
 
+const cv::Mat& CameraRenderer::spriteOf(const WorldItem& item)
+{
+    auto it = sprites_.find(item.id);
+    if (it == sprites_.end() || it->second.first != item.lookSeed)
+        it = sprites_.insert_or_assign(item.id, std::pair{item.lookSeed, renderItemSprite(appearanceOf(item),
+                                                                                          0.5 * p_.patchSize_m / p_.renderSize_px)})
+                 .first;
+    return it->second.second;
+}
+
 cv::Mat CameraRenderer::render(const SimWorld& world, const RobotTruth& robot)
 {
     const int n = p_.renderSize_px;
@@ -44,18 +41,10 @@ cv::Mat CameraRenderer::render(const SimWorld& world, const RobotTruth& robot)
     const Point2 fwd{std::cos(robot.yaw_rad), std::sin(robot.yaw_rad)};
     const Point2 left{-fwd.y, fwd.x};
     const double pixel_m = p_.patchSize_m / n;
+    // Image axes of a ground direction: x = the robot's right, y = backwards (image down).
+    const auto imageDirection = [&](Point2 d) { return cv::Point2d(-dot(d, left), -dot(d, fwd)); };
 
-    // Only items that can touch the patch.
-    std::vector<const WorldItem*> near;
-    for (const WorldItem& item : world.items())
-        if (!item.pickedUp && distance_m(item.position_m, centre) < 0.75 * p_.patchSize_m + item.length_m)
-            near.push_back(&item);
-
-    // The robot's own shadow: its footprint displaced by a short sun shadow.
-    const Point2 shadowDir = (1.0 / std::max(1e-9, norm(world.shadowOffset_m()))) * world.shadowOffset_m();
-    const Point2 bodyShadowCentre = robot.position_m + 0.5 * shadowDir;
-    const double halfL = 0.5 * p_.robotFootprint_m.x, halfW = 0.5 * p_.robotFootprint_m.y;
-
+    // The lawn, pixel by pixel from the world (the same ground point, the same grass).
     cv::Mat small(n, n, CV_8UC3);
     for (int r = 0; r < n; ++r) {
         auto* row = small.ptr<cv::Vec3b>(r);
@@ -63,18 +52,42 @@ cv::Mat CameraRenderer::render(const SimWorld& world, const RobotTruth& robot)
             // Image up = forward, image right = robot's right.
             const double ahead = (0.5 * n - (r + 0.5)) * pixel_m;
             const double right = ((c + 0.5) - 0.5 * n) * pixel_m;
-            const Point2 p = centre + ahead * fwd - right * left;
             std::uint8_t bgr[3];
-            world.grassColour(p, bgr);
-            for (const WorldItem* item : near)
-                if (insideItem(*item, p))
-                    std::copy(item->bgr, item->bgr + 3, bgr);
+            world.grassColour(centre + ahead * fwd - right * left, bgr);
+            row[c] = {bgr[0], bgr[1], bgr[2]};
+        }
+    }
+    // The items that can touch the patch, each with its contact shadow, in the world's order.
+    const Point2 sunShadow = world.shadowOffset_m();
+    for (const WorldItem& item : world.items()) {
+        if (item.pickedUp || distance_m(item.position_m, centre) >= 0.75 * p_.patchSize_m + item.length_m)
+            continue;
+        ItemPlacement where;
+        const cv::Point2d at = imageDirection(item.position_m - centre);
+        where.centre_px = {at.x / pixel_m + 0.5 * n - 0.5, at.y / pixel_m + 0.5 * n - 0.5};
+        const cv::Point2d axis = imageDirection({std::cos(item.yaw_rad), std::sin(item.yaw_rad)});
+        where.yaw_rad = std::atan2(-axis.y, axis.x); // counter-clockwise on screen, image y down
+        where.pixel_m = pixel_m;
+        where.shadowDirection = imageDirection(sunShadow);
+        compositeSprite(small, spriteOf(item), 0.5 * pixel_m, where);
+    }
+    // Light: the trees' shadows and the robot's own (its footprint displaced by a short sun shadow).
+    const Point2 shadowDir = (1.0 / std::max(1e-9, norm(sunShadow))) * sunShadow;
+    const Point2 bodyShadowCentre = robot.position_m + 0.5 * shadowDir;
+    const double halfL = 0.5 * p_.robotFootprint_m.x, halfW = 0.5 * p_.robotFootprint_m.y;
+    for (int r = 0; r < n; ++r) {
+        auto* row = small.ptr<cv::Vec3b>(r);
+        for (int c = 0; c < n; ++c) {
+            const double ahead = (0.5 * n - (r + 0.5)) * pixel_m;
+            const double right = ((c + 0.5) - 0.5 * n) * pixel_m;
+            const Point2 p = centre + ahead * fwd - right * left;
             double light = world.treeLight(p);
             const Point2 rel = p - bodyShadowCentre;
             if (std::abs(dot(rel, fwd)) <= halfL && std::abs(dot(rel, left)) <= halfW)
                 light = std::min(light, 0.5);
-            for (int k = 0; k < 3; ++k)
-                row[c][k] = static_cast<std::uint8_t>(std::clamp(bgr[k] * light, 0.0, 255.0));
+            if (light < 1.0)
+                for (int k = 0; k < 3; ++k)
+                    row[c][k] = static_cast<std::uint8_t>(std::clamp(row[c][k] * light, 0.0, 255.0));
         }
     }
     // Sensor noise at the rendered resolution (a real sensor's noise is also smoothed by the

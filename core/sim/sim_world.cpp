@@ -1,6 +1,7 @@
 #include "parkbot/sim/sim_world.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/sim/grass_ground.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,13 +12,6 @@ namespace parkbot::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct KindLook {
-    ItemKind kind;
-    double length_m, width_m;
-    ItemShape shape;
-    std::uint8_t palette[3][3]; ///< BGR colours, one drawn per item
-};
 
 // Sizes as seen from above; colours of the usual products. Distractors have natural colours.
 const KindLook kLooks[] = {
@@ -33,14 +27,6 @@ const KindLook kLooks[] = {
     {ItemKind::Flower, 0.03, 0.03, ItemShape::Ellipse, {{240, 245, 250}, {30, 220, 240}, {200, 120, 220}}},
 };
 
-const KindLook& lookOf(ItemKind kind)
-{
-    for (const KindLook& l : kLooks)
-        if (l.kind == kind)
-            return l;
-    return kLooks[0];
-}
-
 std::uint64_t mix(std::uint64_t x)
 {
     x ^= x >> 33;
@@ -50,7 +36,38 @@ std::uint64_t mix(std::uint64_t x)
     return x ^ (x >> 33);
 }
 
+/// Value noise: smooth interpolation of hashed lattice values in [0, 1).
+double valueNoise(std::uint64_t seed, double x, double y, std::uint64_t salt)
+{
+    const double fx = std::floor(x), fy = std::floor(y);
+    const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
+    const auto corner = [&](std::int64_t cx, std::int64_t cy) {
+        const std::uint64_t h = mix(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ULL ^
+                                    static_cast<std::uint64_t>(cy) * 0xC2B2AE3D27D4EB4FULL ^ (seed + salt));
+        return double(h >> 11) * (1.0 / 9007199254740992.0);
+    };
+    const double tx = x - fx, ty = y - fy;
+    const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
+    const double a = corner(ix, iy) + sx * (corner(ix + 1, iy) - corner(ix, iy));
+    const double b = corner(ix, iy + 1) + sx * (corner(ix + 1, iy + 1) - corner(ix, iy + 1));
+    return a + sy * (b - a);
+}
+
+/// The lawn's dry/lush patches over metres: 0 lush .. 1 dry.
+double drynessAt(std::uint64_t seed, Point2 p)
+{
+    return std::clamp((valueNoise(seed, p.x / 4.0, p.y / 4.0, 1) - 0.2) * 1.6, 0.0, 1.0);
+}
+
 } // namespace
+
+const KindLook& kindLook(ItemKind kind)
+{
+    for (const KindLook& l : kLooks)
+        if (l.kind == kind)
+            return l;
+    return kLooks[0];
+}
 
 std::string itemKindName(ItemKind kind)
 {
@@ -102,10 +119,20 @@ SimWorld::SimWorld(const Field& field, const WorldParameters& parameters)
         trees_.push_back({{0.5 * (box.min.x + box.max.x), 0.5 * (box.min.y + box.max.y)},
                           std::max(1.5, 1.5 * std::max(box.width(), box.height()))});
     }
+    if (p_.photoGrass) {
+        std::shared_ptr<const GrassAtlas> atlas;
+        if (p_.assetsDirectory.empty())
+            atlas = std::shared_ptr<const GrassAtlas>(&GrassAtlas::standard(), [](const GrassAtlas*) {});
+        else
+            atlas = std::make_shared<const GrassAtlas>(GrassAtlas::load(p_.assetsDirectory));
+        // Captures the seed, not the world: worlds are copied (SimRig keeps its own).
+        const std::uint64_t seed = p_.seed;
+        ground_ = std::make_shared<const GrassGround>(std::move(atlas), seed, [seed](Point2 q) { return drynessAt(seed, q); });
+    }
     RandomSource random(p_.seed, 100);
     int id = 0;
     const auto place = [&](ItemKind kind) {
-        const KindLook& look = lookOf(kind);
+        const KindLook& look = kindLook(kind);
         WorldItem item;
         item.id = id++;
         item.kind = kind;
@@ -117,10 +144,12 @@ SimWorld::SimWorld(const Field& field, const WorldParameters& parameters)
         item.shape = look.shape;
         const auto* colour = look.palette[static_cast<int>(random.uniform(0, 3)) % 3];
         std::copy(colour, colour + 3, item.bgr);
+        // From the seed and id, not a draw: the items' places stay what they were before looks had seeds.
+        item.lookSeed = mix(p_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(item.id) + 0x51ED);
         items_.push_back(item);
     };
     for (int i = 0; i < p_.trashCount; ++i)
-        place(kTrashKinds[i % std::size(kTrashKinds)]);
+        place(p_.capsOnly ? ItemKind::BottleCap : kTrashKinds[i % std::size(kTrashKinds)]);
     for (int i = 0; i < p_.distractorCount; ++i)
         place(kDistractorKinds[i % std::size(kDistractorKinds)]);
 }
@@ -156,24 +185,19 @@ Point2 SimWorld::shadowOffset_m() const
             -p_.shadowLength_m * std::sin(p_.sunAzimuthCcwFromEast_rad)};
 }
 
-double SimWorld::noise(double x, double y, std::uint64_t salt) const
-{
-    // Value noise: smooth interpolation of hashed lattice values in [0, 1).
-    const double fx = std::floor(x), fy = std::floor(y);
-    const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
-    const auto corner = [&](std::int64_t cx, std::int64_t cy) {
-        const std::uint64_t h = mix(static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ULL ^
-                                    static_cast<std::uint64_t>(cy) * 0xC2B2AE3D27D4EB4FULL ^ (p_.seed + salt));
-        return double(h >> 11) * (1.0 / 9007199254740992.0);
-    };
-    const double tx = x - fx, ty = y - fy;
-    const double sx = tx * tx * (3 - 2 * tx), sy = ty * ty * (3 - 2 * ty);
-    const double a = corner(ix, iy) + sx * (corner(ix + 1, iy) - corner(ix, iy));
-    const double b = corner(ix, iy + 1) + sx * (corner(ix + 1, iy + 1) - corner(ix, iy + 1));
-    return a + sy * (b - a);
-}
+double SimWorld::noise(double x, double y, std::uint64_t salt) const { return valueNoise(p_.seed, x, y, salt); }
+
+double SimWorld::dryness(Point2 p) const { return drynessAt(p_.seed, p); }
 
 void SimWorld::grassColour(Point2 p, std::uint8_t bgr[3]) const
+{
+    if (ground_)
+        ground_->colour(p, bgr);
+    else
+        proceduralGrassColour(p, bgr);
+}
+
+void SimWorld::proceduralGrassColour(Point2 p, std::uint8_t bgr[3]) const
 {
     // Patches over metres (dry vs lush), tufts over centimetres, blades over millimetres.
     const double patch = noise(p.x / 4.0, p.y / 4.0, 1);

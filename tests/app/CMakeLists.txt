@@ -9,5 +9,9 @@ target_compile_definitions(test_station_ui PRIVATE PARKBOT_VERSION_STRING="${PRO
 parkbot_add_qt_test(NAME test_cli_trial SOURCES test_cli_trial.cpp
                     LIBS parkbot_comms parkbot_core parkbot_testsupport SQLite::SQLite3 LABEL integration TIMEOUT 400)
 add_dependencies(test_cli_trial parkbot parkbot-onboard)
+# Same seed, same trial: `parkbot trial` at two speed-ups, the robot after different waits.
+parkbot_add_qt_test(NAME test_trial_determinism SOURCES test_trial_determinism.cpp
+                    LIBS parkbot_comms parkbot_core parkbot_testsupport LABEL integration TIMEOUT 300)
+add_dependencies(test_trial_determinism parkbot parkbot-onboard)
 parkbot_add_qt_test(NAME test_trial_supervisor SOURCES test_trial_supervisor.cpp
                     LIBS parkbot_comms parkbot_core parkbot_testsupport LABEL integration TIMEOUT 120)

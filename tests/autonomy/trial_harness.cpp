@@ -32,6 +32,9 @@ TrialOutcome runTrial(const Field& field, const TrialSetup& setup)
     wp.seed = setup.seed;
     wp.trashCount = setup.trash;
     wp.distractorCount = setup.distractors;
+    // The colour classifier runs here: the flat lawn it was tuned on (on photo grass it calls most
+    // lawn frames trash; docs/benchmarks.md "Simulated camera and camera rate").
+    wp.photoGrass = false;
     const sim::SimWorld world(field, wp);
     sim::RigParameters rp = setup.rig;
     rp.seed = setup.seed;

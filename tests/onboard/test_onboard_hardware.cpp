@@ -441,6 +441,22 @@ void TestOnboardHardware::missionOnRealDevices()
     QVERIFY2(moved_m > 0.7 && moved_m < 1.6, qPrintable(QString::number(moved_m)));
     QVERIFY2(turned_deg > 45 && turned_deg < 70, qPrintable(QString::number(turned_deg)));
 
+    // The rake and brush by hand (MAV_CMD_USER_2) go to the bridge as RAKE and BRSH lines; the
+    // idle robot's cycle is answered in progress, then with the bridge's result.
+    const auto bridgeGot = [&bridge](auto sample) {
+        return std::any_of(bridge.received.begin(), bridge.received.end(),
+                           [](const BridgeDevice::Line& l) { return std::holds_alternative<decltype(sample)>(l.m); });
+    };
+    std::optional<vehicle::CommandOutcome> raked, brushed;
+    v->commands().send(std::uint16_t(vehicle::cmd::kUser1 + 1), {1.0f}, [&](const vehicle::CommandOutcome& o) { raked = o; });
+    QVERIFY(waitFor([&] { return raked.has_value(); }, 5000));
+    QVERIFY2(raked->success() && raked->resultParam2 == 1, qPrintable(raked->describe())); // "bin sensor: item"
+    QVERIFY(bridgeGot(br::RakeStart{}));
+    v->commands().send(std::uint16_t(vehicle::cmd::kUser1 + 1), {2.0f}, [&](const vehicle::CommandOutcome& o) { brushed = o; });
+    QVERIFY(waitFor([&] { return brushed.has_value(); }, 5000));
+    QVERIFY2(brushed->success(), qPrintable(brushed->describe()));
+    QVERIFY(waitFor([&] { return bridgeGot(br::Brush{}); }, 2000));
+
     // 3. RTK fixed (the log's last part, looped): armed and started, the robot runs and looks.
     gnss.play(firstRtk, gnss.epochs.size(), true);
     QTest::qWait(1500);
@@ -457,6 +473,13 @@ void TestOnboardHardware::missionOnRealDevices()
     QVERIFY2(verdicts, qPrintable(QStringLiteral("%1 frame verdicts, mode %2").arg(station.verdicts).arg(station.mode)));
     QVERIFY(station.gps.has_value());
     QCOMPARE(int(station.gps->fix_type), 6); // RTK fixed
+    QVERIFY2(station.gps->satellites_visible >= 4 && station.gps->satellites_visible != 255, // from the log's GGA
+             qPrintable(QString::number(station.gps->satellites_visible)));
+    // A rake cycle by hand is refused while the mission drives.
+    std::optional<vehicle::CommandOutcome> refusedRake;
+    v->commands().send(std::uint16_t(vehicle::cmd::kUser1 + 1), {1.0f}, [&](const vehicle::CommandOutcome& o) { refusedRake = o; });
+    QVERIFY(waitFor([&] { return refusedRake.has_value(); }, 5000));
+    QCOMPARE(refusedRake->result, vehicle::MavResult::Denied);
     const std::size_t moving = std::count_if(bridge.received.begin(), bridge.received.end(), [](const BridgeDevice::Line& l) {
         const auto* d = std::get_if<br::Drive>(&l.m);
         return d && (d->speed_mps != 0.0 || d->yawRate_radps != 0.0);

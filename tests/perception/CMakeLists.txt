@@ -1,2 +1,14 @@
 # Tests of perception (decision rule, colour classifier) on frames the simulated camera renders.
 parkbot_add_qt_test(NAME test_perception SOURCES test_perception.cpp LIBS parkbot_core parkbot_sim opencv_imgcodecs opencv_imgproc TIMEOUT 120)
+# The ONNX backend, model cards, the factory and the evaluation metrics, on the committed tiny
+# fixture models (tests/perception/data/make_fixture_model.py made them; no Python at run time).
+parkbot_add_qt_test(NAME test_onnx_classifier SOURCES test_onnx_classifier.cpp
+                    LIBS parkbot_core parkbot_testsupport opencv_imgcodecs opencv_imgproc TIMEOUT 60)
+# parkbot classify / evaluate as real processes (DESIGN.md §8).
+parkbot_add_qt_test(NAME test_perception_cli SOURCES test_perception_cli.cpp
+                    LIBS parkbot_core parkbot_testsupport opencv_imgcodecs Qt6::Network LABEL integration TIMEOUT 60)
+add_dependencies(test_perception_cli parkbot parkbot-onboard)
+# parkbot dataset build (app/dataset) on a few of the real grass photos, and as a real process.
+parkbot_add_qt_test(NAME test_dataset_build SOURCES test_dataset_build.cpp
+                    LIBS parkbot_dataset parkbot_testsupport opencv_imgcodecs opencv_imgproc LABEL integration TIMEOUT 120)
+add_dependencies(test_dataset_build parkbot)

@@ -17,6 +17,11 @@ parkbot_add_qt_test(NAME test_field_editor SOURCES test_field_editor.cpp LIBS pa
 # Supervising the real parkbot-onboard --sim child live: connect, upload, hold-to-confirm, e-stop, manual drive, link loss, the demo.
 parkbot_add_qt_test(NAME test_station_live SOURCES test_station_live.cpp LIBS parkbot_ui_live parkbot_testsupport Qt6::Widgets SQLite::SQLite3 LABEL integration TIMEOUT 240)
 add_dependencies(test_station_live parkbot-onboard)
+# A run from the station against the real robot: rake and brush by hand, the fix badge's satellites and
+# correction age, the trial's commands from the upload on, and a station closing mid-run.
+parkbot_add_qt_test(NAME test_station_live_run SOURCES test_station_live_run.cpp
+                    LIBS parkbot_ui_live parkbot_ui_livemap parkbot_records_mavlink parkbot_testsupport Qt6::Widgets SQLite::SQLite3 LABEL integration TIMEOUT 180)
+add_dependencies(test_station_live_run parkbot-onboard parkbot)
 parkbot_add_qt_test(NAME test_boundary_drive SOURCES test_boundary_drive.cpp
                     LIBS parkbot_comms parkbot_testsupport LABEL integration TIMEOUT 90)
 add_dependencies(test_boundary_drive parkbot-onboard)
@@ -24,3 +29,6 @@ add_dependencies(test_boundary_drive parkbot-onboard)
 parkbot_add_qt_test(NAME test_station_window SOURCES test_station_window.cpp
                     LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 300)
 add_dependencies(test_station_window parkbot parkbot-station parkbot-onboard)
+# Reviewing recorded trials (issue 12): the trials model (QAbstractItemModelTester), replay by time on the map, timeline, delete, notes, export.
+parkbot_add_qt_test(NAME test_review SOURCES test_review.cpp LIBS parkbot_ui_review parkbot_station parkbot_testsupport Qt6::Widgets TIMEOUT 90)
+parkbot_add_qt_test(NAME test_review_panels SOURCES test_review_panels.cpp LIBS parkbot_ui_review parkbot_records parkbot_testsupport Qt6::Widgets Qt6::Charts)

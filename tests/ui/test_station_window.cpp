@@ -47,6 +47,7 @@ private slots:
     void germanInterface();
     void stationHelpListsTheOptions();
     void demoRunsTheRealRobotOnTheMapAndRecordsIt();
+    void regressionStationDestroyedWithoutStart();
 
 private:
     QTemporaryDir dir_;
@@ -71,6 +72,16 @@ void TestStationWindow::initTestCase()
 void TestStationWindow::init()
 {
     QSettings().clear();
+}
+
+void TestStationWindow::regressionStationDestroyedWithoutStart()
+{
+    // Regression: a Station built and destroyed without start() crashed in
+    // PlanningPanel::updateControls while the MapView was being destroyed.
+    {
+        station::Station s(options());
+        QVERIFY(s.window());
+    } // the destructor is the check: it crashed here
 }
 
 void TestStationWindow::fieldFromCommandLineIsPlannedLikeTheCli()

@@ -31,21 +31,30 @@ StatusPanel::StatusPanel(QWidget* parent)
     big.setPointSizeF(big.pointSizeF() * 1.6);
     big.setBold(true);
 
+    // The fix badge: the fix in words and colour, then satellites and correction age on a
+    // second line ("RTK FIXED" / "18 sats · corr 0.8 s"), so a narrow dock never clips it.
     fix_ = new QLabel(this);
     fix_->setFont(big);
     fix_->setAlignment(Qt::AlignCenter);
     fix_->setAutoFillBackground(true);
     fix_->setMargin(6);
-    fix_->setToolTip(tr("GNSS fix: the robot drives its mission only with RTK fixed"));
+    fix_->setWordWrap(true);
+    fix_->setToolTip(tr("GNSS fix: the robot drives its mission only with RTK fixed. Satellites used in the fix; "
+                        "age of the RTK corrections the receiver has"));
     grid->addWidget(fix_, 0, 0, 1, 2);
     values_.insert(QStringLiteral("fix"), fix_);
 
+    // Values wrap (never clipped at the dock's edge); the title column keeps its words.
     const auto row = [&](const QString& key, const QString& name, const QString& tip) {
         const int r = grid->rowCount();
         auto* t = new QLabel(name, this);
         t->setFont(title);
+        t->setAlignment(Qt::AlignLeft | Qt::AlignTop);
         auto* v = new QLabel(QStringLiteral("\u2014"), this);
         v->setFont(big);
+        v->setWordWrap(true);
+        v->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        v->setMinimumWidth(120);
         v->setToolTip(tip);
         t->setToolTip(tip);
         grid->addWidget(t, r, 0);
@@ -53,8 +62,6 @@ StatusPanel::StatusPanel(QWidget* parent)
         values_.insert(key, v);
     };
     row(QStringLiteral("mode"), tr("Mission"), tr("The robot's mission state"));
-    row(QStringLiteral("correction"), tr("Correction age"), tr("Age of the RTK corrections the robot uses"));
-    row(QStringLiteral("satellites"), tr("Satellites"), tr("Satellites used in the fix"));
     row(QStringLiteral("hacc"), tr("Accuracy"), tr("Horizontal accuracy the receiver reports (1 sigma)"));
     row(QStringLiteral("battery"), tr("Battery"), tr("Battery charge and voltage"));
     row(QStringLiteral("speed"), tr("Speed"), tr("Ground speed"));
@@ -86,6 +93,10 @@ QString StatusPanel::fixName(int fixType)
 
 QString StatusPanel::valueText(const QString& field) const
 {
+    if (field == QLatin1String("satellites"))
+        return satellitesText_;
+    if (field == QLatin1String("correction"))
+        return correctionText_;
     const QLabel* l = values_.value(field);
     return l ? l->text() : QString();
 }
@@ -104,14 +115,14 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     pal.setColor(QPalette::Window, bg);
     pal.setColor(QPalette::WindowText, fg);
     fix_->setPalette(pal);
-    fix_->setText(tr("Fix: %1").arg(fixName(s.fixType)));
+    satellitesText_ = s.satellites < 0 ? tr("sats n/a") : tr("%n sats", nullptr, s.satellites);
+    correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(s.correctionAge_s, 0, 'f', 1);
+    fix_->setText(tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
 
     const auto set = [this](const char* key, const QString& text) { values_.value(QLatin1String(key))->setText(text); };
     set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
                                    : QString::fromStdString(mission::missionStateName(static_cast<mission::MissionState>(s.missionState))) +
                                          (s.armed ? tr(" (armed)") : QString()));
-    set("correction", s.correctionAge_s < 0 ? tr("not reported") : tr("%1 s").arg(s.correctionAge_s, 0, 'f', 1));
-    set("satellites", s.satellites < 0 ? tr("not reported") : QString::number(s.satellites));
     set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
     set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));
     set("speed", orDash(s.hasPose, tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2)));

@@ -1,5 +1,7 @@
 #include "parkbot/ui/livemap/camera_panel.hpp"
 
+#include "parkbot/ui/scaled_font.hpp"
+
 #include <QBuffer>
 #include <QChart>
 #include <QChartView>
@@ -29,14 +31,6 @@ constexpr int kLatRole = Qt::UserRole + 1;
 constexpr int kLonRole = Qt::UserRole + 2;
 constexpr int kHeightRole = Qt::UserRole + 3;
 
-QFont scaledFont(const QFont& base, double factor, bool bold)
-{
-    QFont f = base;
-    if (f.pointSizeF() > 0)
-        f.setPointSizeF(f.pointSizeF() * factor);
-    f.setBold(bold);
-    return f;
-}
 } // namespace
 
 /// The thumbnail, scaled to fit with its aspect ratio, on black (letterboxed).
@@ -264,6 +258,7 @@ void CameraPanel::restartChart()
 void CameraPanel::clear()
 {
     list_->clear();
+    detectionFrames_.clear();
     haveThumbnail_ = false;
     thumbnail_->setImage({});
     restartChart();
@@ -365,14 +360,13 @@ void CameraPanel::updateCaption()
         caption_->setText(frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(frames_.back().t_s, 0, 'f', 1).arg(frames_.back().p, 0, 'f', 2));
         return;
     }
-    // The frame closest in time to the image, within a quarter second.
-    const Frame* best = nullptr;
-    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
-        if (std::abs(it->t_s - thumbnail_t_s_) <= 0.25 && (!best || std::abs(it->t_s - thumbnail_t_s_) < std::abs(best->t_s - thumbnail_t_s_)))
-            best = &*it;
-        if (it->t_s < thumbnail_t_s_ - 0.25)
-            break;
-    }
+    // The frame closest in time to the image, within a quarter second: among the recent frames,
+    // else among the detections' own frames.
+    const Frame* best = frameNear(thumbnail_t_s_);
+    if (!best)
+        for (const Frame& f : detectionFrames_)
+            if (std::abs(f.t_s - thumbnail_t_s_) <= 0.25 && (!best || std::abs(f.t_s - thumbnail_t_s_) < std::abs(best->t_s - thumbnail_t_s_)))
+                best = &f;
     if (!best) {
         caption_->setText(tr("Image at t = %1 s: p(trash) not received").arg(thumbnail_t_s_, 0, 'f', 1));
         return;
@@ -382,6 +376,18 @@ void CameraPanel::updateCaption()
                           .arg(thumbnail_t_s_, 0, 'f', 1)
                           .arg(best->p, 0, 'f', 2)
                           .arg(trash ? tr("TRASH") : tr("no trash")));
+}
+
+const CameraPanel::Frame* CameraPanel::frameNear(double t_s) const
+{
+    const Frame* best = nullptr;
+    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+        if (std::abs(it->t_s - t_s) <= 0.25 && (!best || std::abs(it->t_s - t_s) < std::abs(best->t_s - t_s)))
+            best = &*it;
+        if (it->t_s < t_s - 0.25)
+            break;
+    }
+    return best;
 }
 
 QTreeWidgetItem* CameraPanel::itemFor(quint32 id) const
@@ -396,6 +402,13 @@ QTreeWidgetItem* CameraPanel::itemFor(quint32 id) const
 
 void CameraPanel::addDetection(quint32 id, double t_s, const GeoPoint& position, double p_trash, const QImage& thumbnail)
 {
+    // The detection's own frame verdict, kept for its thumbnail: the image completes seconds of
+    // wall time later, when at a speed-up the frame may have left the chart's buffer.
+    if (const Frame* f = frameNear(t_s)) {
+        detectionFrames_.push_back(*f);
+        while (detectionFrames_.size() > 64)
+            detectionFrames_.pop_front();
+    }
     QTreeWidgetItem* item = itemFor(id);
     if (!item) {
         item = new QTreeWidgetItem(list_);

@@ -270,7 +270,10 @@ void PlanningPanel::attachMap(map::MapView* view)
                 l->scene()->removeItem(l);
         view_ = nullptr;
         toolBeforePick_ = nullptr;
-        updateControls();
+        // Only the pick button depends on the view. No updateControls(): it reports status,
+        // and the view usually goes with the main window that would show it (a crash when
+        // the station closed before it started).
+        pickStartButton_->setEnabled(false);
     });
     // A far-away origin: the same plan, drawn in the new frame (built off the GUI thread).
     connect(view, &map::MapView::originChanged, this, [this] {

@@ -70,7 +70,9 @@ std::string commandName(std::uint16_t command, float param1)
     case 400: return param1 >= 0.5f ? "arm" : "disarm";
     case 300: return "start mission";
     case 193: return param1 >= 0.5f ? "continue" : "pause"; // MAV_CMD_DO_PAUSE_CONTINUE: 0 pause, 1 continue
-    case 31010: return "abort (user 1)";
+    case 31010: return param1 == 2.0f ? "reset e-stop (user 1)" : "abort (user 1)";
+    case 31011: // MAV_CMD_USER_2: the rake and brush by hand (docs/protocol.md)
+        return param1 == 1.0f ? "rake cycle (user 2)" : param1 == 2.0f ? "brush on (user 2)" : param1 == 3.0f ? "brush off (user 2)" : "pickup hardware (user 2)";
     case 185: return "flight termination";
     case 511: return "set message interval";
     case 512: return "request message";

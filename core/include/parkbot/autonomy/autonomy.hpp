@@ -29,10 +29,22 @@ namespace parkbot::autonomy {
 
 enum class Localizer { Ekf, PaperTwoFix };
 
-/// The follower's defaults, slowed to 0.2 m/s: the paper's rule needs an item in view for 10
-/// consecutive frames (1 s at 10 frames/s), and the 0.3 m patch passes over a 3 cm cap in
-/// (0.3 + 0.03) / v seconds, so v must stay below about 0.3 m/s.
-PARKBOT_CORE_EXPORT guidance::FollowerParameters defaultMissionFollower();
+/// The camera's frame rate a mission is planned for by default (frames/s), so 0.4 m/s: on the paper
+/// field 762 s of robot time against 1225 s at 10 frames/s with the same detection; 25 and 30
+/// frames/s save 60 and 110 s more but double the frames to classify and let the cross-track error
+/// grow (measured: scripts/camera-rate-trials, docs/benchmarks.md "Simulated camera and camera rate").
+inline constexpr double kDefaultCameraRate_hz = 20.0;
+
+/// The mission speed for a camera rate: the paper's rule needs an item in view for 10
+/// consecutive frames, and the 0.3 m patch passes over a 3 cm cap in (0.3 + 0.03) / v seconds,
+/// so v must stay below 0.033 x rate m/s; the mission keeps 1.5 x that many frames (15 at the
+/// rule's 10): v = 0.02 x rate (0.2 m/s at 10 frames/s, 0.4 at 20, 0.6 at 30: the body's limit).
+PARKBOT_CORE_EXPORT double missionSpeedFor_mps(double cameraRate_hz);
+
+/// The follower's defaults at the mission speed for the camera rate (missionSpeedFor_mps), point
+/// turns slowed in proportion (0.5 rad/s at 10 frames/s; see the .cpp). Throws parkbot::Error
+/// for a rate outside 1..60 frames/s.
+PARKBOT_CORE_EXPORT guidance::FollowerParameters defaultMissionFollower(double cameraRate_hz = kDefaultCameraRate_hz);
 
 /// The planner parameters a litter-picking mission is planned with: lanes 0.27 m apart, 3 cm
 /// narrower than the 0.3 m camera patch, so the follower's centimetres of cross-track error leave

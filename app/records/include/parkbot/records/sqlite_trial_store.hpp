@@ -41,6 +41,7 @@ public:
     std::vector<TrialId> recoverInterrupted() override;
     void setNote(TrialId id, const std::string& text) override;
     std::int64_t fieldVersionFor(const std::string& name, const std::string& geojson, double area_m2) override;
+    std::int64_t planFor(const PlanRecord& plan) override; // plan_records.cpp
     void setOperatorTruth(TrialId id, const GroundTruthRow& truth, const std::vector<GroundTruthItemRow>& items) override;
     void deleteTrial(TrialId id) override;
 

@@ -18,6 +18,8 @@
 
 namespace parkbot::records {
 
+struct PlanRecord; // plan_record.hpp
+
 class TrialStore {
 public:
     virtual ~TrialStore() = default;
@@ -39,6 +41,13 @@ public:
     /// The field library's version of this field (field_versions.id): its latest version when
     /// that has the same GeoJSON, else a new version saved now.
     virtual std::int64_t fieldVersionFor(const std::string& name, const std::string& geojson, double area_m2) = 0;
+    /// The plans row of this plan (the same plan again: its existing row), for TrialHeader::planId.
+    /// A store without plans returns 0.
+    virtual std::int64_t planFor(const PlanRecord& plan)
+    {
+        (void)plan;
+        return 0;
+    }
     /// Operator-entered truth (replaces earlier operator truth of the trial).
     virtual void setOperatorTruth(TrialId id, const GroundTruthRow& truth, const std::vector<GroundTruthItemRow>& items) = 0;
     /// Deletes the trial and all its rows; throws when there is no such trial.

@@ -172,4 +172,23 @@ struct ParkbotPlanDigest {
     }
 };
 
+/// PARKBOT_GNSS_STATUS (#52005): how fresh the GNSS receiver's RTK corrections are.
+struct ParkbotGnssStatus {
+    static constexpr std::uint32_t kId = 52005;
+    static constexpr const char* kName = "PARKBOT_GNSS_STATUS";
+    static constexpr std::uint8_t kCrcExtra = 33;
+    static constexpr std::uint32_t kAgeUnknown = 0xFFFFFFFFu;
+
+    std::uint64_t time_usec = 0;                 ///< us since robot boot, the latest solution
+    std::uint32_t correction_age_ms = kAgeUnknown; ///< ms, kAgeUnknown: none received or unknown
+    std::uint8_t correction_source = 0;          ///< 0 unknown, 1 relayed by the station, 2 the robot's own
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("correction_age_ms", correction_age_ms);
+        v("correction_source", correction_source);
+    }
+};
+
 } // namespace parkbot::comms::mavlink::msg

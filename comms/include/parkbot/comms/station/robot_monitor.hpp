@@ -38,7 +38,8 @@ struct RobotSnapshot {
     int fixType = -1;
     double hAcc_m = -1;          ///< -1 unknown
     int satellites = -1;         ///< -1 unknown (GPS_RAW_INT sends 255)
-    double correctionAge_s = -1; ///< -1: not reported by this robot
+    double correctionAge_s = -1; ///< PARKBOT_GNSS_STATUS; -1: not reported (or none received)
+    int correctionSource = 0;    ///< PARKBOT_GNSS_STATUS: 0 unknown, 1 relayed by the station, 2 the robot's own
     // SYS_STATUS
     double battery_pct = -1; ///< -1 unknown
     double battery_V = 0;

@@ -9,8 +9,11 @@
 // another command with the same number (an arm or disarm is MAV_CMD 400 too), and at 30 % loss a
 // copy gets through within 150 ms with p = 0.99. It is latched on the robot until cleared.
 //
-// A run that starts (start acknowledged) is a trial: the record hooks, when set, are called at
-// its start and end (the app wires them to the records database; comms has no database).
+// A run is a trial from its upload on (so the parameters, the fence, arm and start are in it):
+// the record hooks, when set, are called when the upload begins (or at a start acknowledged
+// without an upload from here) and at its end (the app wires them to the records database;
+// comms has no database). An upload that fails ends it "failed", one replaced by another upload
+// before the start "aborted", and stationClosing() ends it "aborted" with the note.
 
 #include "parkbot/comms/vehicle/command_sender.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
@@ -33,7 +36,8 @@ class RobotPreparation;
 /// Where trials go: begin returns the trial id (or throws parkbot::Error), end completes it.
 struct TrialRecordHooks {
     std::function<qint64(const QString& fieldName, const QString& fieldGeoJson)> begin;
-    /// outcome: completed|aborted|e-stopped|failed|interrupted (DESIGN.md §8)
+    /// outcome: completed|aborted|e-stopped|failed|interrupted (DESIGN.md §8); summary["error"],
+    /// when present, says why the trial did not complete ("station closed", "upload failed: ...")
     std::function<void(qint64 trialId, const QString& outcome, const QJsonObject& summary)> end;
 };
 
@@ -56,9 +60,16 @@ public:
     bool hasField() const { return field_.has_value(); }
     QString stationDigest() const;
     const planning::CoveragePlan* stationPlan() const { return plan_.get(); }
+    /// The field and parameters stationPlan() was planned with: the field after the trip through
+    /// degE7 and the parameters after float32 (what the robot plans too). Null without a field.
+    const Field* plannedField() const { return plannedField_ ? &*plannedField_ : nullptr; }
+    planning::PlannerParams plannedParams() const { return plannedParams_; }
     bool fieldUploaded() const { return uploaded_; }
     void setRecordHooks(TrialRecordHooks hooks) { hooks_ = std::move(hooks); }
     qint64 currentTrial() const { return trialId_; }
+    /// The station is closing: a trial under way ends "aborted" with this note, and a robot that
+    /// is running is told to abort (one transmission). Call before the link closes.
+    void stationClosing(const QString& note);
 
 public slots:
     void upload();
@@ -94,21 +105,25 @@ private:
     void send(const QString& key, std::uint16_t command, std::initializer_list<float> params, bool viaEStopSender = false);
     void report(const QString& key, CommandState state, int attempts, double latency_ms, const QString& detail);
     void onVehicleState(const vehicle::VehicleState& s);
-    void endTrial(const QString& outcome);
+    void openTrial();
+    void endTrial(const QString& outcome, const QString& error = {});
     void setUploaded(bool uploaded, bool agree);
 
     link::MavlinkLink* link_ = nullptr;
     QPointer<vehicle::VehicleSession> vehicle_;
     std::unique_ptr<vehicle::CommandSender> estopSender_;
-    QMetaObject::Connection stateConnection_, transmitConnection_;
+    QMetaObject::Connection stateConnection_, transmitConnection_, progressConnection_;
     std::optional<Field> field_;
     planning::PlannerParams params_;
     std::unique_ptr<planning::CoveragePlan> plan_;
+    std::optional<Field> plannedField_;
+    planning::PlannerParams plannedParams_;
     RobotPreparation* preparation_ = nullptr;
     bool uploaded_ = false;
     std::map<quint64, QString> keyOf_; ///< main sender's command id -> key
     TrialRecordHooks hooks_;
     qint64 trialId_ = 0;
+    bool runStarted_ = false; ///< the open trial's start was acknowledged
     QString pendingOutcome_; ///< set by abort / e-stop, used when the run ends
     std::uint32_t lastMode_ = 0;
     std::uint32_t nonce_ = 0; ///< param7 of each new command (1..1e6, exact in a float)

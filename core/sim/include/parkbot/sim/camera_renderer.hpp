@@ -1,13 +1,17 @@
 #pragma once
 // The robot's downward camera: a 300 x 300 image of the 0.3 m x 0.3 m patch of lawn ahead of
-// the robot, rendered from the world (grass, items, tree shadows and the robot's own shadow)
-// with sensor noise. Image up is the robot's forward direction.
+// the robot, rendered from the world with sensor noise: the lawn from tiles of real grass photos
+// (grass_ground.hpp), the items as drawn top views with contact shadows (item_sprites.hpp,
+// patch_compositor.hpp), then the trees' shadows and the robot's own. Image up is the robot's
+// forward direction.
 
 #include "parkbot/sim/random_source.hpp"
 #include "parkbot/sim/sim_world.hpp"
 #include "parkbot/sim/skid_steer_robot.hpp"
 
 #include <opencv2/core/mat.hpp>
+
+#include <map>
 
 namespace parkbot::sim {
 
@@ -29,8 +33,12 @@ public:
     const CameraParameters& parameters() const { return p_; }
 
 private:
+    /// The item's sprite at half the rendered pixel size, drawn once per item.
+    const cv::Mat& spriteOf(const WorldItem& item);
+
     CameraParameters p_;
     RandomSource random_;
+    std::map<int, std::pair<std::uint64_t, cv::Mat>> sprites_; ///< by item id: look seed, BGRA sprite
 };
 
 } // namespace parkbot::sim

@@ -5,6 +5,7 @@
 // scores the trial the way the paper does (Table IV): navigation = litter the camera's patch
 // passed over, detection = of those, pickup = of the detected, total = picked of all.
 
+#include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/autonomy/pickup_actuator.hpp"
 #include "parkbot/sim/camera_renderer.hpp"
 #include "parkbot/sim/gnss_receiver_sim.hpp"
@@ -21,7 +22,7 @@ namespace parkbot::sim {
 struct RigParameters {
     std::uint64_t seed = 1;
     double step_s = 0.02;         ///< physics and inertial sensors at 50 Hz
-    double cameraRate_hz = 10.0;  ///< frames per second
+    double cameraRate_hz = autonomy::kDefaultCameraRate_hz; ///< frames per second (the mission's speed follows it)
     double rtcmInterval_s = 1.0;  ///< corrections arrive this often while the relay runs
     SkidSteerParameters body;
     GyroParameters gyro;

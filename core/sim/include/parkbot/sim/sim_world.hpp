@@ -8,6 +8,7 @@
 #include "parkbot/sim/random_source.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,16 @@ inline constexpr ItemKind kDistractorKinds[] = {ItemKind::Leaf, ItemKind::Twig, 
 /// Shape of an item as the camera sees it from above.
 enum class ItemShape { Rectangle, Ellipse };
 
+/// A kind's nominal look: its size from above (scaled 0.85..1.15 per item), outline, and the
+/// colours of the usual products (one drawn per item).
+struct KindLook {
+    ItemKind kind;
+    double length_m, width_m;
+    ItemShape shape;
+    std::uint8_t palette[3][3]; ///< BGR
+};
+const KindLook& kindLook(ItemKind kind);
+
 struct WorldItem {
     int id = 0;
     ItemKind kind = ItemKind::Bottle;
@@ -31,6 +42,7 @@ struct WorldItem {
     double length_m = 0.1, width_m = 0.05;
     ItemShape shape = ItemShape::Rectangle;
     std::uint8_t bgr[3] = {255, 255, 255};
+    std::uint64_t lookSeed = 1; ///< draws its print, folds and crumples (item_sprites.hpp)
     bool pickedUp = false;
     double pickedAt_s = -1.0;
 };
@@ -52,7 +64,17 @@ struct WorldParameters {
     /// e.g. "oak", "old-maple", "Tree 3") are trees: their canopies shade the lawn.
     std::vector<std::string> treeWords = {"tree", "oak", "maple", "beech", "birch", "lime", "linden", "chestnut",
                                           "pine", "plane", "elm", "ash", "willow", "poplar", "cedar", "yew"};
+    /// The lawn's look: tiles of real grass photos from the atlas (grass_atlas.hpp), or the
+    /// older procedural colours (kept for comparisons; the colour classifier was tuned on them).
+    bool photoGrass = true;
+    /// Where the grass atlas is; empty: defaultSimAssetsDirectory().
+    std::string assetsDirectory;
+    /// Only bottle caps as litter (a seeded batch to measure small-item recall).
+    bool capsOnly = false;
 };
+
+class GrassAtlas;
+class GrassGround;
 
 class SimWorld {
 public:
@@ -66,8 +88,11 @@ public:
     /// Ground shadow displacement (where a canopy's shadow lies relative to the canopy), metres.
     Point2 shadowOffset_m() const;
 
-    /// Grass colour (BGR) at a point, before shadows: slow patches (dry, lush, mown) plus blades.
+    /// Grass colour (BGR) at a point, before shadows: tiles of photographed grass chosen by slow
+    /// patches (dry vs lush) over metres, the same at the same place however often it is seen.
     void grassColour(Point2 p_m, std::uint8_t bgr[3]) const;
+    /// How dry the lawn is around a point, 0 lush .. 1 dry (varies over metres).
+    double dryness(Point2 p_m) const;
     /// Light factor at a point from tree shadows: 1 in the sun, < 1 in shade.
     double treeLight(Point2 p_m) const;
 
@@ -81,8 +106,11 @@ private:
     double noise(double x, double y, std::uint64_t salt) const;
     Point2 randomFreePoint(RandomSource& random) const;
 
+    void proceduralGrassColour(Point2 p_m, std::uint8_t bgr[3]) const;
+
     Field field_;
     WorldParameters p_;
+    std::shared_ptr<const GrassGround> ground_; ///< photo grass (null with photoGrass off)
     std::vector<WorldItem> items_;
     std::vector<Tree> trees_;
 };

@@ -36,6 +36,7 @@ private:
     QLabel* fix_ = nullptr;
     QProgressBar* bandwidth_ = nullptr;
     QString stationDigest_, robotDigest_;
+    QString satellitesText_, correctionText_; ///< the fix badge's second line, in parts
 };
 
 } // namespace parkbot::ui::live

@@ -14,10 +14,19 @@ struct TrialHeader;
 
 namespace parkbot::ui::live {
 
+/// The operator recorded with a trial: the login name the station runs under (empty: unknown).
+QString operatorUserName();
+/// The decision thresholds recorded with a trial: {"frame_p","moving_average","window"} of the
+/// paper's rule as the robot's software runs it by default.
+QString defaultThresholdsJson();
+
 /// recorder must be open and outlive the hooks. describe, when set, adds what the caller knows
 /// to the trial's header (robot, field version) before the row is written. begin throws
 /// parkbot::Error when the recorder is not open or refuses (RunController reports it).
+/// plans, when set, gives the plan of each trial (RunController::stationPlan, the one the robot
+/// runs): recorded in the plans table and named by the trial (must outlive the hooks).
 comms::station::TrialRecordHooks recordTrialsIn(records::TrialRecorder& recorder, const QString& softwareVersion,
-                                                std::function<void(records::TrialHeader&)> describe = {});
+                                                std::function<void(records::TrialHeader&)> describe = {},
+                                                const comms::station::RunController* plans = nullptr);
 
 } // namespace parkbot::ui::live

@@ -97,11 +97,14 @@ private:
     void updateCaption();
     void onItemChosen(QTreeWidgetItem* item);
     QTreeWidgetItem* itemFor(quint32 id) const;
+    /// The recent frame closest to t_s within a quarter second, or nullptr.
+    const Frame* frameNear(double t_s) const;
 
     perception::TrashDecisionRule rule_;
     perception::FrameDecision latest_;
     double window_s_ = 30.0;
     std::deque<Frame> frames_;
+    std::deque<Frame> detectionFrames_; ///< the frame verdict of each recent detection (its thumbnail's)
     std::vector<double> triggerTimes_;
     std::vector<QPointF> triggerPoints_;
     std::size_t frameCount_ = 0;

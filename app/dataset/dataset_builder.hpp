@@ -1,0 +1,54 @@
+#pragma once
+// `parkbot dataset build SRC OUT`: from photos of objects on grass with YOLO boxes
+// (SRC/images/*.jpg|png, SRC/labels/<stem>.txt; a photo without a label file has no object) to
+// the paper's folder layout of patch crops:
+//   OUT/<train|val|test>/trash/*.jpg and OUT/<set>/no-trash/*.jpg
+//   OUT/split.csv      photo,set,group          (group: the first photo of its near-duplicate group)
+//   OUT/manifest.csv   file,label,set,photo,x_px,y_px,side_px,item,tags
+//                      (x, y, side: the crop's square in the source photo's pixels; item: object,
+//                      grass, cutout or a rendered kind; tags: ';'-separated shadow, small, synthetic)
+//   OUT/build.json     the options, seed and counts
+// Crops are positives with a whole labelled object, negatives that touch no box (shadowed grass
+// tagged, and sought), and synthetic positives (cut-outs and rendered litter pasted with a shadow
+// onto this set's negative crops). Synthetic crops go to the training set only by default, so val
+// and test are real photos only. Deterministic for a seed: same inputs, same bytes.
+
+#include "patch_sampler.hpp"
+#include "photo_split.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace parkbot::dataset {
+
+struct BuildOptions {
+    std::uint64_t seed = 1;
+    int size_px = 300;            ///< side of the written crops (the paper's frames are 300x300)
+    SamplerOptions sampler;
+    int cutoutsPerGrassCrop = 1;  ///< synthetic positives per negative crop of a synthetic set's photo
+    int renderedPerGrassCrop = 1;
+    std::vector<Subset> syntheticSets{Subset::Train};
+    SplitFractions fractions;
+    int jpegQuality = 92;
+    int maxPhotos = 0;            ///< only the first N photos by name (0: all), for quick runs
+    bool replace = false;         ///< OUT may hold a dataset built before (it is removed first)
+};
+
+struct BuildSummary {
+    int photos = 0;
+    std::map<std::string, int> photosPerSet;                 ///< "train" -> n
+    std::map<std::string, int> crops;                        ///< "train/trash" -> n
+    int shadowNegatives = 0, smallPositives = 0, syntheticPositives = 0;
+};
+
+using ProgressFn = std::function<void(const std::string&)>;
+
+/// Builds the dataset; throws parkbot::Error naming the file (and line) for bad input: a missing
+/// SRC or SRC/images, a photo that does not decode, a malformed label line, an OUT that is not empty.
+BuildSummary buildDataset(const std::string& src, const std::string& out, const BuildOptions& options,
+                          const ProgressFn& progress = {});
+
+} // namespace parkbot::dataset

@@ -1,0 +1,143 @@
+// How long the station's GUI thread is ever blocked while a run streams: the whole station
+// window (app/station Station, as parkbot-station builds it: map, live layers, panels, records
+// with the link recorder) runs the demo against the real `parkbot-onboard --sim` child process
+// on loopback UDP, and a 1 ms precise QTimer on the GUI thread records the gap between its
+// ticks once the demo is running. Goal (issue 11): never blocked more than 16 ms (one frame at
+// 60 Hz). Each gap's CPU time on the GUI thread is measured too: a long gap with little CPU in
+// it was the scheduler (other processes on the machine), not the station's own work.
+//
+//   station_gui_gap_bench [--seconds S] [--speed-up K]
+//     K 1 (default): the robot in real time, its streams at their default rates (docs/protocol.md
+//     "Radio budget"); the demo's own speed-up (e.g. 20) multiplies the robot's event rates.
+// Run with QT_QPA_PLATFORM=offscreen, or under xvfb-run for a real X server.
+#include "station.hpp"
+#include "station_live.hpp"
+
+#include "parkbot/comms/station/demo_controller.hpp"
+
+#include "parkbot/ui/main_window.hpp"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <vector>
+
+namespace {
+
+double threadCpu_ms()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+double quantile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size())))];
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    // Settings of its own: the bench must not change an operator's remembered layout and links.
+    QApplication::setOrganizationName(QStringLiteral("ParkbotBench"));
+    QApplication::setApplicationName(QStringLiteral("station_gui_gap_bench"));
+    QCommandLineParser parser;
+    const QCommandLineOption seconds(QStringLiteral("seconds"), QStringLiteral("Wall seconds measured while the run streams."),
+                                     QStringLiteral("S"), QStringLiteral("60"));
+    const QCommandLineOption speedUp(QStringLiteral("speed-up"), QStringLiteral("The demo robot's speed-up."), QStringLiteral("K"),
+                                     QStringLiteral("1"));
+    parser.addOptions({seconds, speedUp});
+    parser.addHelpOption();
+    parser.process(app);
+    const double measure_s = parser.value(seconds).toDouble();
+    const double k = parser.value(speedUp).toDouble();
+    if (!(measure_s > 0) || !(k > 0)) {
+        std::fprintf(stderr, "station_gui_gap_bench: --seconds and --speed-up must be positive\n");
+        return 2;
+    }
+
+    QTemporaryDir dir;
+    parkbot::station::StationOptions options;
+    options.demo = true;
+    options.demoSpeedUp = k;
+    options.databasePath = dir.filePath(QStringLiteral("bench.db"));
+    parkbot::station::Station station(options);
+    QString error;
+    if (!station.start(&error)) {
+        std::fprintf(stderr, "station_gui_gap_bench: %s\n", qPrintable(error));
+        return 1;
+    }
+    station.window()->resize(1920, 1080);
+    station.window()->show();
+
+    // Measured from the moment the demo runs (robot up, uploaded, armed, started).
+    std::vector<double> gaps, gapCpu;
+    gaps.reserve(static_cast<std::size_t>(measure_s * 1100));
+    gapCpu.reserve(gaps.capacity());
+    QElapsedTimer clock;
+    clock.start();
+    double last = -1, lastCpu = 0, measuredFrom = -1;
+    QTimer tick;
+    tick.setTimerType(Qt::PreciseTimer);
+    tick.setInterval(1);
+    QObject::connect(&tick, &QTimer::timeout, &app, [&] {
+        const double now = double(clock.nsecsElapsed()) * 1e-6, cpu = threadCpu_ms();
+        if (last >= 0) {
+            gaps.push_back(now - last);
+            gapCpu.push_back(cpu - lastCpu);
+        }
+        last = now;
+        lastCpu = cpu;
+        if (now - measuredFrom >= measure_s * 1000)
+            QApplication::quit();
+    });
+    auto* demo = station.live() ? station.live()->demo() : nullptr;
+    if (!demo) {
+        std::fprintf(stderr, "station_gui_gap_bench: the station started no demo\n");
+        return 1;
+    }
+    QObject::connect(demo, &parkbot::comms::station::DemoController::running, &app, [&] {
+        measuredFrom = double(clock.nsecsElapsed()) * 1e-6;
+        tick.start();
+    });
+    QObject::connect(demo, &parkbot::comms::station::DemoController::failed, &app, [&](const QString& why) {
+        std::fprintf(stderr, "station_gui_gap_bench: the demo failed: %s\n", qPrintable(why));
+        QApplication::exit(1);
+    });
+    QTimer::singleShot(120000, &app, [&] {
+        if (measuredFrom < 0) {
+            std::fprintf(stderr, "station_gui_gap_bench: the demo did not start running within 120 s\n");
+            QApplication::exit(1);
+        }
+    });
+    const int code = QApplication::exec();
+    if (code != 0)
+        return code;
+
+    const double maxGap = gaps.empty() ? 0 : *std::max_element(gaps.begin(), gaps.end());
+    const auto worst = std::max_element(gaps.begin(), gaps.end()) - gaps.begin();
+    const double maxCpu = gapCpu.empty() ? 0 : *std::max_element(gapCpu.begin(), gapCpu.end());
+    const long over16 = std::count_if(gaps.begin(), gaps.end(), [](double g) { return g > 16.0; });
+    long over16Busy = 0; // gaps over 16 ms in which the GUI thread itself ran over 16 ms of CPU
+    for (std::size_t i = 0; i < gaps.size(); ++i)
+        over16Busy += gaps[i] > 16.0 && gapCpu[i] > 16.0 ? 1 : 0;
+    std::printf("%-8s %6s %8s %9s %9s %10s %9s %10s %12s %12s\n", "speed_up", "wall_s", "ticks", "p50_ms", "p99_ms",
+                "p99.9_ms", "max_ms", "max_cpu_ms", "gaps>16ms", "busy>16ms");
+    std::printf("%-8.0f %6.0f %8zu %9.2f %9.2f %10.2f %9.2f %10.2f %12ld %12ld\n", k, measure_s, gaps.size(),
+                quantile(gaps, 0.5), quantile(gaps, 0.99), quantile(gaps, 0.999), maxGap, maxCpu, over16, over16Busy);
+    std::printf("largest gap: %.2f ms wall, %.2f ms of it on the GUI thread's CPU\n", maxGap,
+                gaps.empty() ? 0.0 : gapCpu[static_cast<std::size_t>(worst)]);
+    return 0;
+}
