@@ -83,7 +83,7 @@ int main(int argc, char** argv)
     station.window()->show();
 
     // Measured from the moment the demo runs (robot up, uploaded, armed, started).
-    std::vector<double> gaps, gapCpu;
+    std::vector<double> gaps, gapCpu, gapAt_s; // gapAt_s: when each gap ended, s since measuring began
     gaps.reserve(static_cast<std::size_t>(measure_s * 1100));
     gapCpu.reserve(gaps.capacity());
     QElapsedTimer clock;
@@ -97,6 +97,7 @@ int main(int argc, char** argv)
         if (last >= 0) {
             gaps.push_back(now - last);
             gapCpu.push_back(cpu - lastCpu);
+            gapAt_s.push_back((now - measuredFrom) * 1e-3);
         }
         last = now;
         lastCpu = cpu;
@@ -139,5 +140,9 @@ int main(int argc, char** argv)
                 quantile(gaps, 0.5), quantile(gaps, 0.99), quantile(gaps, 0.999), maxGap, maxCpu, over16, over16Busy);
     std::printf("largest gap: %.2f ms wall, %.2f ms of it on the GUI thread's CPU\n", maxGap,
                 gaps.empty() ? 0.0 : gapCpu[static_cast<std::size_t>(worst)]);
+    // Where the station's own long blocks were (to find the work behind them).
+    for (std::size_t i = 0; i < gaps.size(); ++i)
+        if (gaps[i] > 16.0 && gapCpu[i] > 16.0)
+            std::printf("busy gap at %.3f s: %.2f ms wall, %.2f ms CPU\n", gapAt_s[i], gaps[i], gapCpu[i]);
     return 0;
 }

@@ -18,6 +18,7 @@ CellRasterLayer::CellRasterLayer(QString id, QString name, qreal zValue, QGraphi
     : MapLayer(std::move(id), std::move(name), zValue, parent)
 {
     setFlag(QGraphicsItem::ItemUsesExtendedStyleOption, true);
+    setCacheMode(QGraphicsItem::DeviceCoordinateCache); // static between plans (see FieldLayer)
 }
 
 void CellRasterLayer::setRaster(CellRaster raster, double cell_m)

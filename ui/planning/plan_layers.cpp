@@ -71,6 +71,7 @@ ClearanceLayer::ClearanceLayer(QGraphicsItem* parent)
     : MapLayer(QStringLiteral("clearance"), tr("Clearance band"), map::z::kClearance, parent)
 {
     setFlag(QGraphicsItem::ItemUsesExtendedStyleOption, true);
+    setCacheMode(QGraphicsItem::DeviceCoordinateCache); // static between plans (see FieldLayer)
 }
 
 void ClearanceLayer::setBand(const QPainterPath& band, double width_m)
@@ -129,6 +130,7 @@ PlanPathLayer::PlanPathLayer(QGraphicsItem* parent)
 {
     setLineStyle(QColor(0x0b, 0x3d, 0xc8), 2.0, QColor(255, 255, 255, 200), 4.0);
     setArrows(110.0, 10.0 / 0.3);
+    setCacheMode(QGraphicsItem::DeviceCoordinateCache); // static between plans (see FieldLayer)
 }
 
 void PlanPathLayer::setPath(std::shared_ptr<const map::PolylineLod> lod, QPointF start)

@@ -81,6 +81,9 @@ FieldLayer::FieldLayer(models::FieldDraft* draft, const map::MapFrame& frame, QG
     , draft_(draft)
     , frame_(frame)
 {
+    // The field changes rarely but the map repaints whole at every robot move: paint it from a
+    // device-space cache (Qt caches only the part in view for an item larger than the view).
+    setCacheMode(QGraphicsItem::DeviceCoordinateCache);
     connect(draft, &models::FieldDraft::changed, this, [this] {
         // A highlighted problem belongs to the check before this change.
         highlight_.reset();
