@@ -139,9 +139,22 @@ void TestSigningUi::indicatorShowsSignedAndRejected()
     indicator.show();
     indicator.watch(&station);
     QVERIFY2(indicator.text().startsWith(QStringLiteral("Link NOT signed")), qPrintable(indicator.text()));
+    // The station binds on its own thread; on a loaded machine that can come after the first
+    // datagrams, which the kernel then drops. One plain frame received proves it listens.
+    mavlink::msg::Heartbeat hb;
+    // (Regression: the CI run of stop 15 counted fewer than 5 rejections: forged frames sent before the bind.)
+    for (int tries = 0; tries < 50 && station.statistics().framesIn == 0; ++tries) {
+        intruder.send(hb);
+        QTest::qWait(200);
+    }
+    QVERIFY(station.statistics().framesIn > 0);
+    std::uint64_t plainFramesIn = 0;
+    do { // until no plain frame is still on its way
+        plainFramesIn = station.statistics().framesIn;
+        QTest::qWait(300);
+    } while (station.statistics().framesIn != plainFramesIn);
     station.setSigning(link::generateSigningKey(), link::kStationSigningLinkId, true);
     intruder.setSigning(link::generateSigningKey(), 3, false); // another key
-    mavlink::msg::Heartbeat hb;
     for (int i = 0; i < 5; ++i) {
         intruder.send(hb);
         QTest::qWait(30);
@@ -153,7 +166,7 @@ void TestSigningUi::indicatorShowsSignedAndRejected()
         indicator.grab().save(dir + QStringLiteral("/signing-indicator.png"));
     const auto s = station.statistics();
     QCOMPARE(s.rejectedBadSignature, std::uint64_t(5));
-    QCOMPARE(s.framesIn, std::uint64_t(0));
+    QCOMPARE(s.framesIn, plainFramesIn); // none of the forged ones got through
     station.clearSigning();
     QTRY_VERIFY_WITH_TIMEOUT(indicator.text().startsWith(QStringLiteral("Link NOT signed")), 3000);
 }
