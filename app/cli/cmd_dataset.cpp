@@ -137,7 +137,8 @@ int build(const QStringList& args)
                        {QStringLiteral("crops"), crops},
                        {QStringLiteral("shadow_negatives"), s.shadowNegatives},
                        {QStringLiteral("small_positives"), s.smallPositives},
-                       {QStringLiteral("synthetic_positives"), s.syntheticPositives}});
+                       {QStringLiteral("synthetic_positives"), s.syntheticPositives},
+                       {QStringLiteral("synthetic_negatives"), s.syntheticNegatives}});
         }
     } catch (const Error& e) {
         return fail(command, QString::fromStdString(e.what()));

@@ -12,14 +12,14 @@ QCommandLineOption trialModelOption()
 {
     return QCommandLineOption(QStringLiteral("model"),
                               QStringLiteral("Simulated robot: its trash classifier, an ONNX model file (its .card.json "
-                                             "beside it), default (the shipped model) or colour (default)."),
+                                             "beside it), default (the shipped learned model; the default) or colour (the colour classifier)."),
                               QStringLiteral("PATH|default|colour"));
 }
 
 std::optional<perception::ModelIdentity> applyTrialModel(const QCommandLineParser& parser, const QCommandLineOption& model,
                                                          bool simulated, QStringList* robotArguments, QString* error)
 {
-    QString spec = parser.isSet(model) ? parser.value(model) : QStringLiteral("colour");
+    QString spec = parser.isSet(model) ? parser.value(model) : QStringLiteral("default");
     if (!simulated) {
         if (parser.isSet(model))
             *error = QStringLiteral("--model is for the simulated robot; a robot on --link runs (and reports) its own");

@@ -10,5 +10,5 @@ add_library(parkbot_dataset STATIC
 )
 target_include_directories(parkbot_dataset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(parkbot_dataset SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(parkbot_dataset PUBLIC parkbot_core opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
+target_link_libraries(parkbot_dataset PUBLIC parkbot_core opencv_core PRIVATE parkbot_sim opencv_imgproc opencv_imgcodecs)
 parkbot_set_warnings(parkbot_dataset)

@@ -4,6 +4,8 @@
 #include "yolo_labels.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/sim/patch_compositor.hpp"
+#include "parkbot/sim/sim_world.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +19,13 @@ namespace fs = std::filesystem;
 
 namespace parkbot::dataset {
 namespace {
+
+/// The ground side of the robot's camera view (DESIGN.md §1: 0.3 m seen as 300 x 300 px).
+constexpr double kCameraView_m = 0.3;
+/// The simulator's trash kinds in turn, bottle caps twice: the smallest item, the hardest to learn.
+constexpr sim::ItemKind kSimTrashTurns[] = {sim::ItemKind::Bottle,   sim::ItemKind::BottleCap, sim::ItemKind::Can,
+                                            sim::ItemKind::Wrapper,  sim::ItemKind::Cup,       sim::ItemKind::BottleCap,
+                                            sim::ItemKind::PaperBag, sim::ItemKind::Napkin};
 
 struct Photo {
     std::string name, stem;
@@ -176,7 +185,8 @@ void writeBuildJson(const fs::path& out, const fs::path& src, const BuildOptions
         first = false;
     }
     j << "},\n  \"shadow_negatives\": " << summary.shadowNegatives << ",\n  \"small_positives\": " << summary.smallPositives
-      << ",\n  \"synthetic_positives\": " << summary.syntheticPositives << "\n}\n";
+      << ",\n  \"synthetic_positives\": " << summary.syntheticPositives
+      << ",\n  \"synthetic_negatives\": " << summary.syntheticNegatives << "\n}\n";
 }
 
 } // namespace
@@ -227,6 +237,7 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
             }
 
     Writer writer(out, options);
+    std::size_t simTrashTurn = 0, simDistractorTurn = 0; // every kind in turn, across photos
     for (const Photo& photo : photos) {
         SeededRandom random(options.seed, photo.name);
         const std::string set = subsetName(photo.set);
@@ -256,6 +267,7 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
         // Synthetic positives on this photo's grass crops.
         const std::vector<CutOutRef>& pool = cutouts[photo.set];
         k = 0;
+        int d = 0;
         for (const Patch& grassPatch : negatives) {
             const int cut = pool.empty() ? 0 : options.cutoutsPerGrassCrop;
             for (int n = 0; n < cut + options.renderedPerGrassCrop; ++n) {
@@ -287,6 +299,35 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
                               joinTags({{grassPatch.shadow, "shadow"}, {small, "small"}, {true, "synthetic"}})},
                              summary);
             }
+            // The simulator's items, drawn as the simulated camera draws them: the crop stands for the
+            // camera's whole 0.3 m view, so an item takes the share of the crop it takes of a frame
+            // (a bottle cap a tenth of the side), whatever the crop's size in the photo.
+            sim::SyntheticItemOptions simOptions;
+            simOptions.patchSize_m = kCameraView_m;
+            const cv::Mat grass = photo.bgr(grassPatch.rect_px).clone();
+            for (int n = 0; n < options.simItemsPerGrassCrop; ++n) {
+                const sim::ItemKind kind = kSimTrashTurns[simTrashTurn++ % std::size(kSimTrashTurns)];
+                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), simOptions);
+                const cv::Rect box = cv::boundingRect(item.mask);
+                const bool small = std::max(box.width, box.height) < kSmallShare * grass.cols;
+                summary.smallPositives += small ? 1 : 0;
+                ++summary.syntheticPositives;
+                writer.write(item.bgr,
+                             {set + "/trash/" + photo.stem + "_s" + std::to_string(k++) + ".jpg", "trash", set, photo.name,
+                              grassPatch.rect_px, "sim-" + sim::itemKindName(kind),
+                              joinTags({{grassPatch.shadow, "shadow"}, {small, "small"}, {true, "synthetic"}})},
+                             summary);
+            }
+            for (int n = 0; n < options.distractorsPerGrassCrop; ++n) {
+                const sim::ItemKind kind = sim::kDistractorKinds[simDistractorTurn++ % std::size(sim::kDistractorKinds)];
+                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), simOptions);
+                ++summary.syntheticNegatives;
+                writer.write(item.bgr,
+                             {set + "/no-trash/" + photo.stem + "_d" + std::to_string(d++) + ".jpg", "no-trash", set,
+                              photo.name, grassPatch.rect_px, "sim-" + sim::itemKindName(kind),
+                              joinTags({{grassPatch.shadow, "shadow"}, {true, "synthetic"}, {true, "distractor"}})},
+                             summary);
+            }
         }
     }
     writer.writeManifest();
@@ -298,7 +339,7 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
         for (const auto& [key, n] : summary.crops)
             s << ' ' << key << '=' << n;
         s << " (shadowed negatives " << summary.shadowNegatives << ", small positives " << summary.smallPositives
-          << ", synthetic " << summary.syntheticPositives << ")";
+          << ", synthetic " << summary.syntheticPositives << ", synthetic distractors " << summary.syntheticNegatives << ")";
         progress(s.str());
     }
     return summary;

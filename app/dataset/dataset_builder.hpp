@@ -6,11 +6,13 @@
 //   OUT/split.csv      photo,set,group          (group: the first photo of its near-duplicate group)
 //   OUT/manifest.csv   file,label,set,photo,x_px,y_px,side_px,item,tags
 //                      (x, y, side: the crop's square in the source photo's pixels; item: object,
-//                      grass, cutout or a rendered kind; tags: ';'-separated shadow, small, synthetic)
+//                      grass, cutout, a rendered kind or sim-<kind>; tags: ';'-separated shadow, small, synthetic,
+//                      distractor)
 //   OUT/build.json     the options, seed and counts
 // Crops are positives with a whole labelled object, negatives that touch no box (shadowed grass
 // tagged, and sought), and synthetic positives (cut-outs and rendered litter pasted with a shadow
-// onto this set's negative crops). Synthetic crops go to the training set only by default, so val
+// onto this set's negative crops; the simulator's litter sprites likewise) and synthetic
+// negatives (the simulator's leaves, twigs and flowers on grass, tagged distractor). Synthetic crops go to the training set only by default, so val
 // and test are real photos only. Deterministic for a seed: same inputs, same bytes.
 
 #include "patch_sampler.hpp"
@@ -30,6 +32,13 @@ struct BuildOptions {
     SamplerOptions sampler;
     int cutoutsPerGrassCrop = 1;  ///< synthetic positives per negative crop of a synthetic set's photo
     int renderedPerGrassCrop = 1;
+    /// The simulator's own litter sprites (sim::compositeItem, every trash kind in turn, bottle
+    /// caps twice) and its distractors (leaf, twig, flower) as synthetic negatives, per negative
+    /// crop of a synthetic set's photo, drawn at the camera's scale (the crop taken as the 0.3 m
+    /// view): what the simulated camera shows, so a model trained here is not surprised by it,
+    /// and learns that a leaf on the lawn is not litter.
+    int simItemsPerGrassCrop = 1;
+    int distractorsPerGrassCrop = 1;
     std::vector<Subset> syntheticSets{Subset::Train};
     SplitFractions fractions;
     int jpegQuality = 92;
@@ -41,7 +50,7 @@ struct BuildSummary {
     int photos = 0;
     std::map<std::string, int> photosPerSet;                 ///< "train" -> n
     std::map<std::string, int> crops;                        ///< "train/trash" -> n
-    int shadowNegatives = 0, smallPositives = 0, syntheticPositives = 0;
+    int shadowNegatives = 0, smallPositives = 0, syntheticPositives = 0, syntheticNegatives = 0;
 };
 
 using ProgressFn = std::function<void(const std::string&)>;

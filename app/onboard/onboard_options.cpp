@@ -80,8 +80,8 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         QStringLiteral("With --signing-key: still accept unsigned frames (a station without the key may command the robot)."));
     const QCommandLineOption model(
         QStringLiteral("model"),
-        QStringLiteral("The trash classifier: an ONNX model file (its .card.json beside it), default (the shipped model) "
-                       "or colour (the colour classifier; the default)."),
+        QStringLiteral("The trash classifier: an ONNX model file (its .card.json beside it), default (the shipped "
+                       "learned model; the default) or colour (the colour classifier)."),
         QStringLiteral("PATH|default|colour"));
     parser.addOptions({help, version, sim, field, gnss, camera, actuator, link, trash, distractors, seed, speedUp, localizer,
                        maxTime, batteryDrain, corrections, exitDone, truthRate, signingKey, signingAllowUnsigned});

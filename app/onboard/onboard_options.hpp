@@ -22,8 +22,8 @@ struct OnboardOptions {
     double batteryDrain_percentPerHour = 20.0; ///< the simulated battery
     bool exitWhenDone = false;  ///< quit a few seconds after the mission is done (for scripted trials)
     /// The classifier (onboard_classifier.hpp): a model file, "default" (the shipped model) or
-    /// "colour" (the colour classifier, the default until the learned default model ships).
-    QString model = QStringLiteral("colour");
+    /// "colour" (the colour classifier, the baseline).
+    QString model = QStringLiteral("default");
     /// Camera frames per second (sim: the rendered camera; the mission speed follows it,
     /// autonomy::missionSpeedFor_mps). Default autonomy::kDefaultCameraRate_hz.
     double cameraRate_hz = 0.0; ///< 0: the default

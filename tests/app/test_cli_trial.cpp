@@ -117,8 +117,10 @@ void TestCliTrial::wholeTrialThroughTheCommand()
         QVERIFY2(o.contains(QLatin1String(key)), key);
     QVERIFY(o.value(QLatin1String("ok")).toBool());
     QVERIFY(o.value(QLatin1String("has_truth")).toBool());
-    // The classifier it ran with, as the robot reported it (docs/protocol.md "Model report").
-    QCOMPARE(o.value(QLatin1String("model")).toObject().value(QLatin1String("name")).toString(), QStringLiteral("colour"));
+    // The classifier it ran with, as the robot reported it (docs/protocol.md "Model report"): by
+    // default the shipped learned model, named with the hash of its bytes.
+    QCOMPARE(o.value(QLatin1String("model")).toObject().value(QLatin1String("name")).toString(), QStringLiteral("parkbot-default"));
+    QVERIFY(o.value(QLatin1String("model")).toObject().value(QLatin1String("hash")).toString().startsWith(QLatin1String("sha256:")));
     QVERIFY(o.value(QLatin1String("model")).toObject().value(QLatin1String("reported")).toBool());
     // The stages nest and come from the robot's truth: 10 items, ratios in [0, 1].
     QCOMPARE(o.value(QLatin1String("items")).toInt(), 10);

@@ -77,6 +77,7 @@ private slots:
     void negativesClearOfEveryBoxPositivesHoldOne();
     void manifestMatchesFiles();
     void shadowTagFollowsLuminance();
+    void simulatorItemsAndDistractorsOnGrassCrops();
     void missingSourceIsAClearError();
     void badLabelLineNamesFileAndLine();
     void commandLineBuildsAndFailsWithOneLine();
@@ -172,8 +173,9 @@ void TestDatasetBuild::negativesClearOfEveryBoxPositivesHoldOne()
             for (const auto& b : boxes)
                 QVERIFY2((crop & b.box_px).area() == 0, qPrintable(row[0] + QStringLiteral(" overlaps a box")));
             negatives += row[1] == QLatin1String("no-trash") ? 1 : 0;
-            if (row[1] == QLatin1String("no-trash"))
-                QCOMPARE(row[7], QStringLiteral("grass"));
+            if (row[1] == QLatin1String("no-trash") && row[7] != QLatin1String("grass")) // a simulated distractor
+                QVERIFY2(row[7].startsWith(QLatin1String("sim-")) && row[8].contains(QLatin1String("distractor")),
+                         qPrintable(row.join(QLatin1Char(','))));
         } else {
             QCOMPARE(row[1], QStringLiteral("trash"));
             const bool holdsOne = std::any_of(boxes.begin(), boxes.end(), [&](const ds::LabelledBox& b) {
@@ -215,6 +217,42 @@ void TestDatasetBuild::manifestMatchesFiles()
     const cv::Mat one = cv::imread((built_ + QLatin1Char('/') + *listed.cbegin()).toStdString());
     QCOMPARE(one.cols, 128);
     QCOMPARE(one.rows, 128);
+}
+
+void TestDatasetBuild::simulatorItemsAndDistractorsOnGrassCrops()
+{
+    // Every trash kind of the simulator as a positive, every distractor kind as a negative, each
+    // pasted on one of the photo's grass crops (the same square as a written grass negative) and
+    // visibly changing it.
+    QHash<QString, QString> grassCropAt; // photo + square -> grass negative file
+    const QList<QStringList> rows = csvRows(built_ + QStringLiteral("/manifest.csv"));
+    for (const QStringList& row : rows)
+        if (row[7] == QLatin1String("grass"))
+            grassCropAt.insert(row.mid(3, 4).join(QLatin1Char(',')), row[0]);
+    QSet<QString> trashKinds, distractorKinds;
+    for (const QStringList& row : rows) {
+        if (!row[7].startsWith(QLatin1String("sim-")))
+            continue;
+        QVERIFY(row[8].contains(QLatin1String("synthetic")));
+        const bool distractor = row[8].contains(QLatin1String("distractor"));
+        QCOMPARE(row[1], distractor ? QStringLiteral("no-trash") : QStringLiteral("trash"));
+        (distractor ? distractorKinds : trashKinds).insert(row[7]);
+        const QString grass = grassCropAt.value(row.mid(3, 4).join(QLatin1Char(',')));
+        QVERIFY2(!grass.isEmpty(), qPrintable(row[0] + QStringLiteral(": not on a written grass crop")));
+        const cv::Mat a = cv::imread((built_ + QLatin1Char('/') + row[0]).toStdString());
+        const cv::Mat b = cv::imread((built_ + QLatin1Char('/') + grass).toStdString());
+        cv::Mat diff;
+        cv::absdiff(a, b, diff);
+        cv::Mat grey;
+        cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+        // Beyond JPEG noise on a few dozen pixels: a bottle cap, the smallest item, is a tenth of the
+        // 128 px side (about 100 px), and drawn pale on pale grass it may differ by little.
+        QVERIFY2(cv::countNonZero(grey > 25) >= 25, qPrintable(row[0] + QStringLiteral(" looks like its grass")));
+    }
+    QCOMPARE(trashKinds, (QSet<QString>{QStringLiteral("sim-bottle"), QStringLiteral("sim-can"), QStringLiteral("sim-wrapper"),
+                                        QStringLiteral("sim-cup"), QStringLiteral("sim-paper-bag"),
+                                        QStringLiteral("sim-bottle-cap"), QStringLiteral("sim-napkin")}));
+    QCOMPARE(distractorKinds, (QSet<QString>{QStringLiteral("sim-leaf"), QStringLiteral("sim-twig"), QStringLiteral("sim-flower")}));
 }
 
 void TestDatasetBuild::shadowTagFollowsLuminance()

@@ -248,10 +248,11 @@ def main(argv):
     epoch_pool = len(real_tr) + per_epoch_synth
     epoch_size = min(epoch_pool, a.epoch_crops) if a.epoch_crops > 0 else epoch_pool
     # Class weights from what an epoch holds (all real crops plus the synthetic draw).
+    # Synthetic crops may be of either label (litter pasted on grass, distractors that are not litter).
     counts = torch.bincount(torch.from_numpy(labels[real_tr]).long(), minlength=2).float()
-    counts[1] += per_epoch_synth if len(synth_tr) and labels[synth_tr].all() else 0
-    if a.synthetic_per_epoch < 0:
-        counts = torch.bincount(torch.from_numpy(labels[tr]).long(), minlength=2).float()
+    if len(synth_tr):
+        synth_counts = torch.bincount(torch.from_numpy(labels[synth_tr]).long(), minlength=2).float()
+        counts += synth_counts * (per_epoch_synth / len(synth_tr))
     if (counts == 0).any():
         fail(f"{a.dataset}: train/ needs both trash and no-trash images")
     class_weight = counts.sum() / (2 * counts)
