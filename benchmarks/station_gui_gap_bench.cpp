@@ -4,7 +4,9 @@
 // on loopback UDP, and a 1 ms precise QTimer on the GUI thread records the gap between its
 // ticks once the demo is running. Goal (issue 11): never blocked more than 16 ms (one frame at
 // 60 Hz). Each gap's CPU time on the GUI thread is measured too: a long gap with little CPU in
-// it was the scheduler (other processes on the machine), not the station's own work.
+// it was the scheduler (other processes on the machine), not the station's own work; and every
+// event the GUI thread took over 8 ms of CPU to deliver is named (receiver class, object name,
+// event type; nested deliveries each), to find the work behind a busy gap.
 //
 //   station_gui_gap_bench [--seconds S] [--speed-up K]
 //     K 1 (default): the robot in real time, its streams at their default rates (docs/protocol.md
@@ -19,6 +21,9 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEvent>
+#include <QMetaEnum>
+#include <QThread>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -45,11 +50,55 @@ double quantile(std::vector<double> v, double q)
     return v[std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size())))];
 }
 
+/// A slow delivery on the GUI thread: when it ended, its CPU and what it was.
+struct SlowEvent {
+    double at_ms, cpu_ms;
+    int depth;
+    QString what;
+};
+
+/// QApplication that times every event delivered on its own thread (QApplication::notify is the
+/// one door every event goes through).
+class TimingApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override
+    {
+        if (!timing_ || QThread::currentThread() != thread())
+            return QApplication::notify(receiver, event);
+        const double cpu0 = threadCpu_ms();
+        ++depth_;
+        const int type = event->type();
+        // The receiver may be deleted by its own event: describe it before delivering.
+        const QString what = QStringLiteral("%1 '%2' %3")
+                                 .arg(QLatin1String(receiver->metaObject()->className()), receiver->objectName(),
+                                      QLatin1String(QMetaEnum::fromType<QEvent::Type>().valueToKey(type)));
+        const bool result = QApplication::notify(receiver, event);
+        --depth_;
+        const double cpu = threadCpu_ms() - cpu0;
+        if (cpu > 8.0)
+            slow_.push_back({double(clock_->nsecsElapsed()) * 1e-6, cpu, depth_, what});
+        return result;
+    }
+    void startTiming(const QElapsedTimer* clock)
+    {
+        clock_ = clock;
+        timing_ = true;
+    }
+    const std::vector<SlowEvent>& slow() const { return slow_; }
+
+private:
+    bool timing_ = false;
+    int depth_ = 0;
+    const QElapsedTimer* clock_ = nullptr;
+    std::vector<SlowEvent> slow_;
+};
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-    QApplication app(argc, argv);
+    TimingApplication app(argc, argv);
     // Settings of its own: the bench must not change an operator's remembered layout and links.
     QApplication::setOrganizationName(QStringLiteral("ParkbotBench"));
     QApplication::setApplicationName(QStringLiteral("station_gui_gap_bench"));
@@ -111,6 +160,7 @@ int main(int argc, char** argv)
     }
     QObject::connect(demo, &parkbot::comms::station::DemoController::running, &app, [&] {
         measuredFrom = double(clock.nsecsElapsed()) * 1e-6;
+        app.startTiming(&clock);
         tick.start();
     });
     QObject::connect(demo, &parkbot::comms::station::DemoController::failed, &app, [&](const QString& why) {
@@ -144,5 +194,9 @@ int main(int argc, char** argv)
     for (std::size_t i = 0; i < gaps.size(); ++i)
         if (gaps[i] > 16.0 && gapCpu[i] > 16.0)
             std::printf("busy gap at %.3f s: %.2f ms wall, %.2f ms CPU\n", gapAt_s[i], gaps[i], gapCpu[i]);
+    // What took the time: every delivery over 8 ms of CPU (outermost first within one moment).
+    for (const SlowEvent& e : app.slow())
+        std::printf("slow event at %.3f s: %.2f ms CPU, depth %d: %s\n", (e.at_ms - measuredFrom) * 1e-3, e.cpu_ms, e.depth,
+                    qPrintable(e.what));
     return 0;
 }
