@@ -6,7 +6,7 @@
 // 60 Hz). Each gap's CPU time on the GUI thread is measured too: a long gap with little CPU in
 // it was the scheduler (other processes on the machine), not the station's own work; and every
 // event the GUI thread took over 8 ms of CPU to deliver is named (receiver class, object name,
-// event type; nested deliveries each), to find the work behind a busy gap.
+// event type), with the nested deliveries over 1 ms inside it, to find the work behind a busy gap.
 //
 //   station_gui_gap_bench [--seconds S] [--speed-up K]
 //     K 1 (default): the robot in real time, its streams at their default rates (docs/protocol.md
@@ -70,14 +70,28 @@ public:
         ++depth_;
         const int type = event->type();
         // The receiver may be deleted by its own event: describe it before delivering.
-        const QString what = QStringLiteral("%1 '%2' %3")
+        const QObject* parent = receiver->parent();
+        const QString what = QStringLiteral("%1 '%2' (in %3 '%4') %5")
                                  .arg(QLatin1String(receiver->metaObject()->className()), receiver->objectName(),
+                                      parent ? QLatin1String(parent->metaObject()->className()) : QLatin1String("-"),
+                                      parent ? parent->objectName() : QString(),
                                       QLatin1String(QMetaEnum::fromType<QEvent::Type>().valueToKey(type)));
+        const std::size_t partsBefore = parts_.size();
         const bool result = QApplication::notify(receiver, event);
         --depth_;
         const double cpu = threadCpu_ms() - cpu0;
-        if (cpu > 8.0)
-            slow_.push_back({double(clock_->nsecsElapsed()) * 1e-6, cpu, depth_, what});
+        const double at = double(clock_->nsecsElapsed()) * 1e-6;
+        if (cpu > 8.0) {
+            slow_.push_back({at, cpu, depth_, what});
+            // The parts of a slow delivery: the nested deliveries over 1 ms in it (each widget's paint).
+            for (std::size_t i = partsBefore; i < parts_.size(); ++i)
+                if (parts_[i].cpu_ms <= 8.0)
+                    slow_.push_back(parts_[i]);
+        }
+        if (depth_ == 0)
+            parts_.clear();
+        else if (cpu > 1.0 && cpu <= 8.0)
+            parts_.push_back({at, cpu, depth_, what});
         return result;
     }
     void startTiming(const QElapsedTimer* clock)
@@ -91,7 +105,7 @@ private:
     bool timing_ = false;
     int depth_ = 0;
     const QElapsedTimer* clock_ = nullptr;
-    std::vector<SlowEvent> slow_;
+    std::vector<SlowEvent> slow_, parts_;
 };
 
 } // namespace
@@ -194,9 +208,9 @@ int main(int argc, char** argv)
     for (std::size_t i = 0; i < gaps.size(); ++i)
         if (gaps[i] > 16.0 && gapCpu[i] > 16.0)
             std::printf("busy gap at %.3f s: %.2f ms wall, %.2f ms CPU\n", gapAt_s[i], gaps[i], gapCpu[i]);
-    // What took the time: every delivery over 8 ms of CPU (outermost first within one moment).
+    // What took the time: every delivery over 8 ms of CPU, then its parts over 1 ms (indented by depth).
     for (const SlowEvent& e : app.slow())
-        std::printf("slow event at %.3f s: %.2f ms CPU, depth %d: %s\n", (e.at_ms - measuredFrom) * 1e-3, e.cpu_ms, e.depth,
-                    qPrintable(e.what));
+        std::printf("%*sslow event at %.3f s: %.2f ms CPU, depth %d: %s\n", 2 * e.depth, "", (e.at_ms - measuredFrom) * 1e-3,
+                    e.cpu_ms, e.depth, qPrintable(e.what));
     return 0;
 }
