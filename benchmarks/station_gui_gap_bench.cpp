@@ -57,6 +57,21 @@ struct SlowEvent {
     QString what;
 };
 
+/// Who received an event: class names are static strings, object names shared copies.
+struct Receiver {
+    const char* className;
+    QString objectName;
+    const char* parentClassName;
+    QString parentObjectName;
+    int type;
+    QString describe() const
+    {
+        return QStringLiteral("%1 '%2' (in %3 '%4') %5")
+            .arg(QLatin1String(className), objectName, QLatin1String(parentClassName), parentObjectName,
+                 QLatin1String(QMetaEnum::fromType<QEvent::Type>().valueToKey(type)));
+    }
+};
+
 /// QApplication that times every event delivered on its own thread (QApplication::notify is the
 /// one door every event goes through).
 class TimingApplication : public QApplication {
@@ -66,32 +81,27 @@ public:
     {
         if (!timing_ || QThread::currentThread() != thread())
             return QApplication::notify(receiver, event);
+        // Only what is cheap to take is taken before delivering (the receiver may be deleted by its
+        // own event); the text is made for slow deliveries alone, so timing does not slow the thread.
+        const Receiver who{receiver->metaObject()->className(), receiver->objectName(),
+                           receiver->parent() ? receiver->parent()->metaObject()->className() : "-",
+                           receiver->parent() ? receiver->parent()->objectName() : QString(), event->type()};
         const double cpu0 = threadCpu_ms();
         ++depth_;
-        const int type = event->type();
-        // The receiver may be deleted by its own event: describe it before delivering.
-        const QObject* parent = receiver->parent();
-        const QString what = QStringLiteral("%1 '%2' (in %3 '%4') %5")
-                                 .arg(QLatin1String(receiver->metaObject()->className()), receiver->objectName(),
-                                      parent ? QLatin1String(parent->metaObject()->className()) : QLatin1String("-"),
-                                      parent ? parent->objectName() : QString(),
-                                      QLatin1String(QMetaEnum::fromType<QEvent::Type>().valueToKey(type)));
         const std::size_t partsBefore = parts_.size();
         const bool result = QApplication::notify(receiver, event);
         --depth_;
         const double cpu = threadCpu_ms() - cpu0;
         const double at = double(clock_->nsecsElapsed()) * 1e-6;
         if (cpu > 8.0) {
-            slow_.push_back({at, cpu, depth_, what});
+            slow_.push_back({at, cpu, depth_, who.describe()});
             // The parts of a slow delivery: the nested deliveries over 1 ms in it (each widget's paint).
-            for (std::size_t i = partsBefore; i < parts_.size(); ++i)
-                if (parts_[i].cpu_ms <= 8.0)
-                    slow_.push_back(parts_[i]);
+            slow_.insert(slow_.end(), parts_.begin() + static_cast<std::ptrdiff_t>(partsBefore), parts_.end());
         }
         if (depth_ == 0)
             parts_.clear();
         else if (cpu > 1.0 && cpu <= 8.0)
-            parts_.push_back({at, cpu, depth_, what});
+            parts_.push_back({at, cpu, depth_, who.describe()});
         return result;
     }
     void startTiming(const QElapsedTimer* clock)

@@ -304,7 +304,7 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
             // (a bottle cap a tenth of the side), whatever the crop's size in the photo.
             sim::SyntheticItemOptions simOptions;
             simOptions.patchSize_m = kCameraView_m;
-            const cv::Mat grass = photo.bgr(grassPatch.rect_px).clone();
+            const cv::Mat grass = photo.bgr(grassPatch.rect_px); // compositeItem draws on its own copy
             for (int n = 0; n < options.simItemsPerGrassCrop; ++n) {
                 const sim::ItemKind kind = kSimTrashTurns[simTrashTurn++ % std::size(kSimTrashTurns)];
                 const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), simOptions);
