@@ -11,17 +11,25 @@
 //   station_gui_gap_bench [--seconds S] [--speed-up K]
 //     K 1 (default): the robot in real time, its streams at their default rates (docs/protocol.md
 //     "Radio budget"); the demo's own speed-up (e.g. 20) multiplies the robot's event rates.
-// Run with QT_QPA_PLATFORM=offscreen, or under xvfb-run for a real X server.
+// Run under xvfb-run -a -s "-screen 0 1920x1080x24" (a real X server at a desk's size: the
+// figures that count), or with QT_QPA_PLATFORM=offscreen (an 800 x 600 screen: the window is
+// clamped to it and the map shrinks to 200 px wide, so it paints far less). The first line
+// printed says which. Every resize of the map during the run is listed with the widgets whose
+// size changed (a resize repaints every cached layer).
 #include "station.hpp"
 #include "station_live.hpp"
 
 #include "parkbot/comms/station/demo_controller.hpp"
 
 #include "parkbot/ui/main_window.hpp"
+#include "parkbot/ui/map/map_view.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEvent>
+#include <QGuiApplication>
+#include <QHash>
+#include <QResizeEvent>
 #include <QMetaEnum>
 #include <QThread>
 #include <QElapsedTimer>
@@ -118,6 +126,41 @@ private:
     std::vector<SlowEvent> slow_, parts_;
 };
 
+/// Every resize of the map's viewport while measuring: a resize moves the view's device transform,
+/// and that repaints every device-cached layer from scratch.
+class ResizeLog : public QObject {
+public:
+    ResizeLog(const QElapsedTimer* clock, const double* from) : clock_(clock), from_(from) {}
+    bool eventFilter(QObject* o, QEvent* e) override
+    {
+        if (e->type() == QEvent::Resize && *from_ >= 0) {
+            const auto* r = static_cast<QResizeEvent*>(e);
+            lines_.push_back(QStringLiteral("map viewport resized at %1 s: %2 x %3 -> %4 x %5")
+                                 .arg((double(clock_->nsecsElapsed()) * 1e-6 - *from_) * 1e-3, 0, 'f', 3)
+                                 .arg(r->oldSize().width()).arg(r->oldSize().height())
+                                 .arg(r->size().width()).arg(r->size().height()));
+            QWidget* w = static_cast<QWidget*>(o)->window();
+            for (QWidget* c : w->findChildren<QWidget*>()) {
+                if (!c->isVisible() || c->height() < 1) continue;
+                const QString key = QString::asprintf("%p", static_cast<void*>(c));
+                const QString geo = QStringLiteral("%1x%2").arg(c->width()).arg(c->height());
+                if (sizes_.contains(key) && sizes_[key] != geo)
+                    lines_.push_back(QStringLiteral("   %1 '%2' (in %3) %4 -> %5").arg(QLatin1String(c->metaObject()->className()), c->objectName(),
+                        c->parentWidget() ? c->parentWidget()->objectName() : QString(), sizes_[key], geo));
+                sizes_[key] = geo;
+            }
+        }
+        return QObject::eventFilter(o, e);
+    }
+    const QStringList& lines() const { return lines_; }
+
+private:
+    const QElapsedTimer* clock_;
+    const double* from_;
+    QStringList lines_;
+    QHash<QString, QString> sizes_;
+};
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -161,6 +204,9 @@ int main(int argc, char** argv)
     gapCpu.reserve(gaps.capacity());
     QElapsedTimer clock;
     clock.start();
+    timespec mono0{}; // CLOCK_MONOTONIC at the clock's start: lines up slow events with `perf record -k CLOCK_MONOTONIC`
+    clock_gettime(CLOCK_MONOTONIC, &mono0);
+    const double mono0_s = double(mono0.tv_sec) + double(mono0.tv_nsec) * 1e-9;
     double last = -1, lastCpu = 0, measuredFrom = -1;
     QTimer tick;
     tick.setTimerType(Qt::PreciseTimer);
@@ -177,6 +223,8 @@ int main(int argc, char** argv)
         if (now - measuredFrom >= measure_s * 1000)
             QApplication::quit();
     });
+    ResizeLog resizes(&clock, &measuredFrom);
+    station.window()->mapView()->viewport()->installEventFilter(&resizes);
     auto* demo = station.live() ? station.live()->demo() : nullptr;
     if (!demo) {
         std::fprintf(stderr, "station_gui_gap_bench: the station started no demo\n");
@@ -208,6 +256,11 @@ int main(int argc, char** argv)
     long over16Busy = 0; // gaps over 16 ms in which the GUI thread itself ran over 16 ms of CPU
     for (std::size_t i = 0; i < gaps.size(); ++i)
         over16Busy += gaps[i] > 16.0 && gapCpu[i] > 16.0 ? 1 : 0;
+    // The geometry matters: the offscreen platform's screen is 800 x 600, so there the window is
+    // clamped and the map shrinks to its minimum; under xvfb-run at 1920 x 1080 it is as on a desk.
+    const QWidget* mapViewport = station.window()->mapView()->viewport();
+    std::printf("platform %s, window %d x %d, map viewport %d x %d\n", qPrintable(QGuiApplication::platformName()),
+                station.window()->width(), station.window()->height(), mapViewport->width(), mapViewport->height());
     std::printf("%-8s %6s %8s %9s %9s %10s %9s %10s %12s %12s\n", "speed_up", "wall_s", "ticks", "p50_ms", "p99_ms",
                 "p99.9_ms", "max_ms", "max_cpu_ms", "gaps>16ms", "busy>16ms");
     std::printf("%-8.0f %6.0f %8zu %9.2f %9.2f %10.2f %9.2f %10.2f %12ld %12ld\n", k, measure_s, gaps.size(),
@@ -220,7 +273,9 @@ int main(int argc, char** argv)
             std::printf("busy gap at %.3f s: %.2f ms wall, %.2f ms CPU\n", gapAt_s[i], gaps[i], gapCpu[i]);
     // What took the time: every delivery over 8 ms of CPU, then its parts over 1 ms (indented by depth).
     for (const SlowEvent& e : app.slow())
-        std::printf("%*sslow event at %.3f s: %.2f ms CPU, depth %d: %s\n", 2 * e.depth, "", (e.at_ms - measuredFrom) * 1e-3,
-                    e.cpu_ms, e.depth, qPrintable(e.what));
+        std::printf("%*sslow event at %.3f s (monotonic %.6f s): %.2f ms CPU, depth %d: %s\n", 2 * e.depth, "",
+                    (e.at_ms - measuredFrom) * 1e-3, mono0_s + e.at_ms * 1e-3, e.cpu_ms, e.depth, qPrintable(e.what));
+    for (const QString& line : resizes.lines())
+        std::printf("%s\n", qPrintable(line));
     return 0;
 }

@@ -366,7 +366,7 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
 {
     commands_->setMissionState(s.missionState);
     const bool holding = s.missionState == int(mission::MissionState::Holding);
-    robot_->setHold(holding, holding ? tr("holding") : QString());
+    robot_->setHold(holding, holding ? (s.holdReason.isEmpty() ? tr("holding") : s.holdReason) : QString());
     missionState_ = s.missionState;
     if (s.hasPose && s.fixType >= 2)
         rtk_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0);

@@ -55,7 +55,8 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
         return r;
     case MissionState::Holding:
         r.state = ReadinessState::Running;
-        r.reasons << tr("holding: a failsafe stopped the robot (see messages)");
+        r.reasons << (s.holdReason.isEmpty() ? tr("holding: a failsafe stopped the robot (see messages)")
+                                             : tr("holding: %1").arg(s.holdReason));
         return r;
     case MissionState::Paused: r.state = ReadinessState::Paused; return r;
     case MissionState::Done: r.state = ReadinessState::Done; return r;

@@ -2,6 +2,7 @@
 
 #include "parkbot/comms/link/mavlink_link.hpp"
 #include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/mission/mission_state_machine.hpp"
 
 #include <cmath>
 
@@ -66,6 +67,8 @@ void RobotMonitor::setVehicle(vehicle::VehicleSession* v)
     connections_ << connect(v, &vehicle::VehicleSession::stateChanged, this, [this](const vehicle::VehicleState& s) {
         snap_.missionState = static_cast<int>(s.customMode);
         snap_.armed = s.armed;
+        if (snap_.missionState != static_cast<int>(mission::MissionState::Holding))
+            snap_.holdReason.clear();
     });
     connections_ << connect(v, &vehicle::VehicleSession::linkLost, this, [this] {
         if (!snap_.linkAlive)
@@ -75,10 +78,26 @@ void RobotMonitor::setVehicle(vehicle::VehicleSession* v)
         emit linkLost();
     });
     connections_ << connect(v, &vehicle::VehicleSession::statusText, this,
-                            [this](std::uint8_t severity, const QString& text) { emit statusText(severity, text); });
+                            [this](std::uint8_t severity, const QString& text) {
+                                if (const QString why = holdReasonFromStatusText(text); !why.isEmpty())
+                                    snap_.holdReason = why;
+                                emit statusText(severity, text);
+                            });
     publish_.start();
     silence_.start();
     publish();
+}
+
+QString holdReasonFromStatusText(const QString& text)
+{
+    static const QString kHolding = QStringLiteral("holding: ");
+    const qsizetype at = text.lastIndexOf(kHolding);
+    if (at < 0)
+        return {};
+    QString why = text.mid(at + kHolding.size()).trimmed();
+    if (why.endsWith(QLatin1Char(')')) && !why.contains(QLatin1Char('(')))
+        why.chop(1); // "paused (still holding: geofence)"
+    return why;
 }
 
 void RobotMonitor::noteRoundTrip(double ms) { snap_.roundTrip_ms = ms; }

@@ -74,6 +74,7 @@ bool acknowledged(const CommandPanel& p, const QString& key) { return p.outcomeT
 class TestStationLive : public QObject {
     Q_OBJECT
 private slots:
+    void readinessBarKeepsItsHeightWhateverItSays();
     void readinessReasons();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
@@ -105,11 +106,54 @@ void TestStationLive::readinessReasons()
     in.robot.linkAlive = false;
     QCOMPARE(evaluateReadiness(in).state, ReadinessState::LinkLost);
 
+    // Holding says what the robot holds for, from its own STATUSTEXT (the heading creep at every
+    // start read "a failsafe stopped the robot" before).
+    QCOMPARE(holdReasonFromStatusText(QStringLiteral("holding: holding: localisation lost")), QStringLiteral("localisation lost"));
+    QCOMPARE(holdReasonFromStatusText(QStringLiteral("holding: started, holding: geofence, low battery")),
+             QStringLiteral("geofence, low battery"));
+    QCOMPARE(holdReasonFromStatusText(QStringLiteral("paused: paused (still holding: geofence)")), QStringLiteral("geofence"));
+    QCOMPARE(holdReasonFromStatusText(QStringLiteral("running: pickup done")), QString());
+    in.robot.linkAlive = true;
+    in.robot.missionState = int(MS::Holding);
+    QCOMPARE(evaluateReadiness(in).reasons, QStringList{QStringLiteral("holding: a failsafe stopped the robot (see messages)")});
+    in.robot.holdReason = QStringLiteral("localisation lost");
+    QCOMPARE(evaluateReadiness(in).state, ReadinessState::Running);
+    QCOMPARE(evaluateReadiness(in).reasons, QStringList{QStringLiteral("holding: localisation lost")});
+
     // The bar says it in words and a symbol, not only in colour.
     ui::live::ReadinessBar bar;
     bar.setReadiness(int(r.state), readinessName(r.state), r.reasons);
     QVERIFY(bar.stateText().contains(QStringLiteral("NOT READY")));
     QVERIFY(bar.reasonsText().contains(QStringLiteral("e-stop latched")));
+}
+
+// Regression: the bar grew by 6 px whenever a reason wrapped to a second line or a state's
+// symbol came from a taller fallback font (the 1 s "holding" at every run's start did both),
+// which resized the map below it and repainted every cached layer from scratch (9-17 ms on the
+// GUI thread, twice per start). Its height must not depend on what it says.
+void TestStationLive::readinessBarKeepsItsHeightWhateverItSays()
+{
+    QWidget window;
+    auto* layout = new QVBoxLayout(&window);
+    auto* bar = new ui::live::ReadinessBar;
+    layout->addWidget(bar);
+    layout->addStretch(1);
+    window.resize(900, 300);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const int height = bar->height();
+    QVERIFY(height > 0);
+    const QStringList longReasons{QStringLiteral("holding: a failsafe stopped the robot (see messages)"),
+                                  QStringLiteral("no RTK fix (RTK float)"), QStringLiteral("battery low (12 %)")};
+    for (ReadinessState s : {ReadinessState::NotConnected, ReadinessState::NotReady, ReadinessState::Ready, ReadinessState::Running,
+                             ReadinessState::Paused, ReadinessState::LinkLost, ReadinessState::Done}) {
+        for (const QStringList& reasons : {QStringList{}, QStringList{QStringLiteral("picking up")}, longReasons}) {
+            bar->setReadiness(int(s), readinessName(s), reasons);
+            QCoreApplication::processEvents();
+            layout->activate();
+            QCOMPARE(bar->height(), height);
+        }
+    }
 }
 
 void TestStationLive::connectionRemembersUrlsAndRefusesBadOnes()

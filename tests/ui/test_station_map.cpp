@@ -7,6 +7,7 @@
 #include "parkbot/ui/map/map_view.hpp"
 #include "parkbot/ui/map/tile_math.hpp"
 
+#include <QPainter>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -48,11 +49,42 @@ public:
     }
 };
 
+/// A static layer as the station's field, clearance, cells and path layers are: painted from
+/// Qt's device cache, counting how often it really paints.
+class CountingCachedLayer : public MapLayer {
+public:
+    CountingCachedLayer(const QString& id, qreal z)
+        : MapLayer(id, id, z)
+    {
+        setCacheMode(QGraphicsItem::DeviceCoordinateCache);
+    }
+    QRectF boundingRect() const override { return {-500, -500, 1000, 1000}; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override
+    {
+        ++paints;
+        painter->setPen(QPen(Qt::darkGreen, 0));
+        painter->drawEllipse(QPointF(0, 0), 100 + zValue(), 100 + zValue());
+    }
+    int paints = 0;
+};
+
+/// Something that moves and asks for a repaint, as the robot does.
+class MovingLayer : public MapLayer {
+public:
+    MovingLayer()
+        : MapLayer(QStringLiteral("moving"), QStringLiteral("moving"), 400)
+    {
+    }
+    QRectF boundingRect() const override { return {-1, -1, 2, 2}; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override { painter->drawRect(boundingRect()); }
+};
+
 } // namespace
 
 class TestStationMap : public QObject {
     Q_OBJECT
 private slots:
+    void cachedLayersAreNotRepaintedWhenSomethingElseMoves();
     void frameRoundTripsAndNorthIsUp();
     void frameConvertsBetweenOrigins();
     void tileArithmeticMatchesKnownTiles();
@@ -275,6 +307,41 @@ void TestStationMap::originChangeReprojectsLayers()
     view.centreOnGeo(kOrigin);
     const GeoPoint c = view.centreGeo();
     QVERIFY(geodesicDistance_m(c, kOrigin) < 1.0);
+}
+
+// Regression: four device-cached layers over a 1300 x 850 px map need about 18 MB of
+// QPixmapCache, over Qt's 10 MB default, so each repaint evicted one cache to fill another and
+// every frame repainted all of them (under X11 at 1920 x 1080: 18-36 ms of GUI thread, ten
+// times a second while a run streamed). MapView keeps the cache large enough for its layers.
+void TestStationMap::cachedLayersAreNotRepaintedWhenSomethingElseMoves()
+{
+    MapView view;
+    view.setOrigin(kOrigin);
+    view.resize(1600, 1000);
+    std::vector<CountingCachedLayer*> cached;
+    for (int i = 0; i < 5; ++i) {
+        cached.push_back(new CountingCachedLayer(QStringLiteral("cached%1").arg(i), 100 + i));
+        view.addLayer(cached.back());
+    }
+    auto* moving = new MovingLayer;
+    view.addLayer(moving);
+    view.setPixelsPerMetre(2.0); // every cached layer covers the whole viewport
+    view.centerOn(0, 0);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTest::qWait(20);
+    for (const CountingCachedLayer* l : cached)
+        QVERIFY(l->paints >= 1);
+    std::vector<int> before;
+    for (const CountingCachedLayer* l : cached)
+        before.push_back(l->paints);
+    for (int k = 0; k < 10; ++k) {
+        moving->setPos(k * 3.0, 0);
+        view.viewport()->repaint(); // a whole frame, as a full-viewport update would
+    }
+    for (std::size_t i = 0; i < cached.size(); ++i)
+        QVERIFY2(cached[i]->paints == before[i],
+                 qPrintable(QStringLiteral("layer %1 painted %2 more times").arg(i).arg(cached[i]->paints - before[i])));
 }
 
 QTEST_MAIN(TestStationMap)

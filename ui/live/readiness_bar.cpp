@@ -3,7 +3,10 @@
 #include "parkbot/comms/station/readiness.hpp"
 
 #include <QHBoxLayout>
+#include <QFontMetrics>
 #include <QLabel>
+
+#include <algorithm>
 
 namespace parkbot::ui::live {
 
@@ -51,6 +54,20 @@ ReadinessBar::ReadinessBar(QWidget* parent)
     row->setContentsMargins(12, 6, 12, 6);
     row->addWidget(state_);
     row->addWidget(reasons_, 1);
+    // The bar's size must not follow its text: a taller bar shrinks the map below it, and a
+    // resized map repaints every cached layer from scratch (measured: 9-17 ms on the GUI thread
+    // at each change, the 1 s "holding" at a run's start flipped it twice). So the state label
+    // keeps the size of its largest state (the symbols come from fallback fonts of their own
+    // heights) and the reasons keep room for two lines.
+    QSize largest;
+    for (ReadinessState s : {ReadinessState::NotConnected, ReadinessState::NotReady, ReadinessState::Ready,
+                             ReadinessState::Running, ReadinessState::Paused, ReadinessState::LinkLost, ReadinessState::Done}) {
+        state_->setText(QStringLiteral("%1 %2").arg(QString::fromUtf8(lookOf(s).symbol),
+                                                   comms::station::readinessName(s).toUpper()));
+        largest = largest.expandedTo(state_->sizeHint());
+    }
+    state_->setMinimumSize(largest);
+    reasons_->setMinimumHeight(std::max(largest.height(), 2 * QFontMetrics(mid).lineSpacing()));
     setToolTip(tr("Whether the robot may be started, and what stops it"));
     setReadiness(int(ReadinessState::NotConnected), comms::station::readinessName(ReadinessState::NotConnected),
                  {tr("no link open")});

@@ -1,5 +1,7 @@
 #include "parkbot/ui/live/status_panel.hpp"
 
+#include "parkbot/ui/steady_text.hpp"
+
 #include "parkbot/mission/mission_state_machine.hpp"
 
 #include <QGridLayout>
@@ -117,9 +119,9 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     fix_->setPalette(pal);
     satellitesText_ = s.satellites < 0 ? tr("sats n/a") : tr("%n sats", nullptr, s.satellites);
     correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(s.correctionAge_s, 0, 'f', 1);
-    fix_->setText(tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
+    setSteadyText(fix_, tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
 
-    const auto set = [this](const char* key, const QString& text) { values_.value(QLatin1String(key))->setText(text); };
+    const auto set = [this](const char* key, const QString& text) { setSteadyText(values_.value(QLatin1String(key)), text); };
     set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
                                    : QString::fromStdString(mission::missionStateName(static_cast<mission::MissionState>(s.missionState))) +
                                          (s.armed ? tr(" (armed)") : QString()));
@@ -161,7 +163,7 @@ void StatusPanel::showDigest()
         text = tr("\u2714 digests agree (%1)").arg(robotDigest_);
     else
         text = tr("\u2716 digests differ: robot %1, station %2").arg(robotDigest_, stationDigest_);
-    values_.value(QStringLiteral("digest"))->setText(text);
+    setSteadyText(values_.value(QStringLiteral("digest")), text);
 }
 
 } // namespace parkbot::ui::live

@@ -1,5 +1,7 @@
 #include "parkbot/ui/livemap/camera_panel.hpp"
 
+#include "parkbot/ui/steady_text.hpp"
+
 #include "parkbot/ui/scaled_font.hpp"
 
 #include <QBuffer>
@@ -312,9 +314,9 @@ void CameraPanel::flushSeries()
     axisX_->setRange(tStart, tEnd);
 
     if (frameCount_ == 0) {
-        readout_->setText(tr("No frames yet"));
+        setSteadyText(readout_, tr("No frames yet"));
     } else {
-        readout_->setText(tr("Moving average of %1: %2 (pickup above %3) \u2013 %n trigger(s)", nullptr, static_cast<int>(triggerTimes_.size()))
+        setSteadyText(readout_, tr("Moving average of %1: %2 (pickup above %3) \u2013 %n trigger(s)", nullptr, static_cast<int>(triggerTimes_.size()))
                               .arg(par.window)
                               .arg(latest_.movingAverage, 0, 'f', 2)
                               .arg(par.triggerAbove, 0, 'f', 2));
@@ -357,7 +359,7 @@ QString CameraPanel::captionText() const
 void CameraPanel::updateCaption()
 {
     if (!haveThumbnail_) {
-        caption_->setText(frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(frames_.back().t_s, 0, 'f', 1).arg(frames_.back().p, 0, 'f', 2));
+        setSteadyText(caption_, frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(frames_.back().t_s, 0, 'f', 1).arg(frames_.back().p, 0, 'f', 2));
         return;
     }
     // The frame closest in time to the image, within a quarter second: among the recent frames,
@@ -368,11 +370,11 @@ void CameraPanel::updateCaption()
             if (std::abs(f.t_s - thumbnail_t_s_) <= 0.25 && (!best || std::abs(f.t_s - thumbnail_t_s_) < std::abs(best->t_s - thumbnail_t_s_)))
                 best = &f;
     if (!best) {
-        caption_->setText(tr("Image at t = %1 s: p(trash) not received").arg(thumbnail_t_s_, 0, 'f', 1));
+        setSteadyText(caption_, tr("Image at t = %1 s: p(trash) not received").arg(thumbnail_t_s_, 0, 'f', 1));
         return;
     }
     const bool trash = best->p >= rule_.parameters().frameThreshold;
-    caption_->setText(tr("Image at t = %1 s: p(trash) %2, %3")
+    setSteadyText(caption_, tr("Image at t = %1 s: p(trash) %2, %3")
                           .arg(thumbnail_t_s_, 0, 'f', 1)
                           .arg(best->p, 0, 'f', 2)
                           .arg(trash ? tr("TRASH") : tr("no trash")));

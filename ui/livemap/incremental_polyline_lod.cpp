@@ -146,6 +146,22 @@ void IncrementalPolylineLod::append(QPointF p)
         feed(l, p);
 }
 
+QPointF IncrementalPolylineLod::lastKept(int level) const
+{
+    if (level < 0 || level >= levelCount())
+        return last_;
+    const Level& l = levels_[static_cast<std::size_t>(level)];
+    return l.kept.empty() ? last_ : l.kept.back();
+}
+
+const QPointF* IncrementalPolylineLod::keptPoints(int level) const
+{
+    if (level < 0 || level >= levelCount())
+        return nullptr;
+    const Level& l = levels_[static_cast<std::size_t>(level)];
+    return l.kept.empty() ? nullptr : l.kept.data();
+}
+
 std::size_t IncrementalPolylineLod::visit(int level, const QRectF& rect, const std::function<void(const QPointF*, int)>& draw) const
 {
     if (count_ == 0 || level < 0 || level >= levelCount())

@@ -23,8 +23,9 @@ const QColor kHoldColour(0xc6, 0x28, 0x28);
 /// y up the screen is ahead. Its drawn size never falls below kMinSymbol_px.
 class RobotSymbolItem : public QGraphicsItem {
 public:
-    explicit RobotSymbolItem(QGraphicsItem* parent)
-        : QGraphicsItem(parent)
+    explicit RobotSymbolItem(const map::MapLayer* layer)
+        : QGraphicsItem(const_cast<map::MapLayer*>(layer))
+        , layer_(layer)
     {
         setAcceptedMouseButtons(Qt::NoButton);
     }
@@ -32,11 +33,13 @@ public:
 
     QRectF boundingRect() const override
     {
-        // Conservative: the symbol (the hold tip reaches 0.73 of its length from the centre)
-        // at the widest zoom the view allows.
-        const double half = 0.8 * std::max(RobotLayer::kBodyLength_m, RobotLayer::kMinSymbol_px / map::MapView::kMinPixelsPerMetre);
+        // The symbol (the hold tip reaches 0.73 of its length from the centre) and its 3 px
+        // outline at the view's zoom: the map repaints only this rect as the robot moves.
+        const double ppm = layer_->viewScale_pxPerMetre();
+        const double half = 0.8 * std::max(RobotLayer::kBodyLength_m, RobotLayer::kMinSymbol_px / ppm) + 3.0 / ppm;
         return {-half, -half, 2 * half, 2 * half};
     }
+    void scaleChanged() { prepareGeometryChange(); }
 
     /// The symbol as last drawn (its size follows the zoom), for hit tests and the tooltip:
     /// the bounding rect is far larger.
@@ -86,6 +89,7 @@ public:
     }
 
 private:
+    const map::MapLayer* layer_;
     mutable double lastLen_ = RobotLayer::kBodyLength_m;
 };
 
@@ -168,6 +172,11 @@ RobotLayer::RobotLayer(const map::MapFrame& frame, QGraphicsItem* parent)
 QGraphicsItem* RobotLayer::robotItem() const
 {
     return symbol_;
+}
+
+void RobotLayer::viewScaleChanged()
+{
+    symbol_->scaleChanged();
 }
 
 void RobotLayer::reproject(const map::MapFrame& frame)

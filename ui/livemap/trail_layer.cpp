@@ -44,14 +44,20 @@ void TrailLayer::append(const GeoPoint& position, double t_s)
     geo_.push_back(position);
     t_s_.push_back(t_s);
     const QPointF p = frame_.toScene(position);
+    // What the new point changes on screen: the drawn level's open end, from its last kept
+    // point through the previous newest point to this one (IncrementalPolylineLod::lastKept).
+    const bool first = lod_.empty();
+    const int level = levelForScale(viewScale_pxPerMetre());
+    const QPointF anchor = first ? p : lod_.lastKept(level);
+    const QPointF previous = first ? p : lod_.last();
+    if (first)
+        prepareGeometryChange(); // from no bounding rect to the scene's
     lod_.append(p);
-    const QRectF b = lod_.bounds();
-    if (b != bounds_) {
-        prepareGeometryChange();
-        bounds_ = b;
-    }
-    update(); // MapView repaints whole viewports; the paint itself is culled
-
+    // (QRectF::united drops empty rects, so the corners are taken by hand.)
+    const double pad = (kCasingWidth_px + 2.0) / viewScale_pxPerMetre();
+    const double x0 = std::min({p.x(), previous.x(), anchor.x()}), x1 = std::max({p.x(), previous.x(), anchor.x()});
+    const double y0 = std::min({p.y(), previous.y(), anchor.y()}), y1 = std::max({p.y(), previous.y(), anchor.y()});
+    update(QRectF(QPointF(x0 - pad, y0 - pad), QPointF(x1 + pad, y1 + pad)));
 }
 
 void TrailLayer::clear()
@@ -60,7 +66,6 @@ void TrailLayer::clear()
     geo_.clear();
     t_s_.clear();
     lod_.clear();
-    bounds_ = {};
     update();
 }
 
@@ -71,7 +76,6 @@ void TrailLayer::reproject(const map::MapFrame& frame)
     lod_.clear();
     for (const GeoPoint& g : geo_)
         lod_.append(frame_.toScene(g));
-    bounds_ = lod_.bounds();
     update();
 }
 
@@ -79,9 +83,13 @@ QRectF TrailLayer::boundingRect() const
 {
     if (lod_.empty())
         return {};
-    // The pen is cosmetic (pixels): pad by what it covers at the widest zoom the view allows.
-    const double pad = kCasingWidth_px / map::MapView::kMinPixelsPerMetre;
-    return bounds_.adjusted(-pad, -pad, pad, pad);
+    // The whole scene, like the editor's handles: a bounding rect that grew with the trail
+    // would repaint the whole layer (prepareGeometryChange) at every growth, and the paint
+    // culls itself to the exposed rect (ItemUsesExtendedStyleOption) chunk by chunk anyway.
+    if (scene())
+        return scene()->sceneRect();
+    const double pad = (kCasingWidth_px + 2.0) / viewScale_pxPerMetre();
+    return lod_.bounds().adjusted(-pad, -pad, pad, pad);
 }
 
 void TrailLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*)
@@ -106,12 +114,22 @@ void TrailLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option
     const QTransform toDevice = painter->worldTransform();
     QPolygonF device;
     std::vector<std::pair<int, int>> pieces; // offset, count in `device`
+    // Pieces end at fixed indices of the level (multiples of kStrokePiece - 1), wherever a run
+    // starts: the map repaints small rects, and a piece boundary (flat caps, no bevel) that moved
+    // with the rect would draw a turn differently from the full paint beside it.
+    const QPointF* level0 = lod_.keptPoints(level);
+    const std::size_t levelCount = lod_.keptCount(level);
+    constexpr std::ptrdiff_t kStep = kStrokePiece - 1;
     const std::size_t handed = lod_.visit(level, exposed, [&](const QPointF* pts, int n) {
-        for (int i = 0; i + 1 < n; i += kStrokePiece - 1) {
-            const int count = std::min(kStrokePiece, n - i);
-            pieces.emplace_back(int(device.size()), count);
-            for (int k = 0; k < count; ++k)
-                device.append(toDevice.map(pts[i + k]));
+        const bool inLevel = level0 && pts >= level0 && pts < level0 + levelCount; // else the open end
+        const std::ptrdiff_t first = inLevel ? pts - level0 : 0;
+        for (int i = 0; i + 1 < n;) {
+            const std::ptrdiff_t boundary = ((first + i) / kStep + 1) * kStep;
+            const int last = static_cast<int>(std::min<std::ptrdiff_t>(n - 1, boundary - first));
+            pieces.emplace_back(int(device.size()), last - i + 1);
+            for (int k = i; k <= last; ++k)
+                device.append(toDevice.map(pts[k]));
+            i = last;
         }
     });
     painter->save();

@@ -23,4 +23,12 @@ QRectF MapLayer::boundingRect() const
 
 void MapLayer::paint(QPainter*, const QStyleOptionGraphicsItem*, QWidget*) {}
 
+void MapLayer::setViewScale(double pxPerMetre)
+{
+    if (!(pxPerMetre > 0) || pxPerMetre == viewScale_pxPerMetre_)
+        return;
+    viewScale_pxPerMetre_ = pxPerMetre;
+    viewScaleChanged();
+}
+
 } // namespace parkbot::ui::map

@@ -81,8 +81,9 @@ FieldLayer::FieldLayer(models::FieldDraft* draft, const map::MapFrame& frame, QG
     , draft_(draft)
     , frame_(frame)
 {
-    // The field changes rarely but the map repaints whole at every robot move: paint it from a
-    // device-space cache (Qt caches only the part in view for an item larger than the view).
+    // The field changes rarely but the map repaints under the robot at every move: paint it
+    // from a device-space cache (Qt caches only the part in view for an item larger than the
+    // view; MapView keeps QPixmapCache large enough for all such layers).
     setCacheMode(QGraphicsItem::DeviceCoordinateCache);
     connect(draft, &models::FieldDraft::changed, this, [this] {
         // A highlighted problem belongs to the check before this change.

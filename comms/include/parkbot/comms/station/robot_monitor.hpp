@@ -23,6 +23,11 @@ namespace parkbot::comms::station {
 /// Radio budget of a 57,600 baud telemetry radio, both directions together (DESIGN.md §5).
 inline constexpr double kRadioBudget_Bps = 5000.0;
 
+/// The failsafes a robot's STATUSTEXT says it holds for: "holding: holding: localisation lost"
+/// and "holding: started, holding: geofence" give what follows the last "holding: "; empty when
+/// the text names no hold.
+QString holdReasonFromStatusText(const QString& text);
+
 struct RobotSnapshot {
     int sysid = 0;
     bool linkAlive = false;
@@ -53,6 +58,9 @@ struct RobotSnapshot {
     double in_Bps = 0, out_Bps = 0;
     double budget_Bps = kRadioBudget_Bps;
     double lastHeard_s = -1;   ///< seconds since the last frame from the robot
+    /// Why the robot holds, from its last STATUSTEXT naming it ("holding: localisation lost":
+    /// the failsafes); empty while it does not hold or has not said.
+    QString holdReason;
     // Plan digest the robot reports (PARKBOT_PLAN_DIGEST)
     QString robotDigest;
     int robotWaypoints = 0;

@@ -101,6 +101,10 @@ private:
     QTransform gridToScene_; ///< grid (u, v) metres -> scene
     std::size_t freeCells_ = 0;
     std::size_t coveredCells_ = 0;
+    /// Cells newly covered since the last repaint request, as an index box (empty: i0 > i1).
+    int dirtyI0_ = 1, dirtyI1_ = 0, dirtyJ0_ = 1, dirtyJ1_ = 0;
+    /// Asks the map to repaint the newly covered cells only (a sweep changes a few cells).
+    void updateDirtyCells();
 
     std::optional<std::vector<Point2>> lastPatchUv_;
     std::deque<std::pair<double, std::size_t>> rateSamples_; ///< (t_s, covered cells)

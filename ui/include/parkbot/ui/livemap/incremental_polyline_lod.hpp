@@ -42,6 +42,12 @@ public:
     int levelFor(double maxTolerance) const;
     /// Points kept by a level (the newest point, not yet decided, is last()).
     std::size_t keptCount(int level) const { return levels_[static_cast<std::size_t>(level)].kept.size(); }
+    /// The level's last kept point, where its open end to last() starts (last() when none).
+    /// Appending a point changes the drawn line only between it, last() and this point.
+    QPointF lastKept(int level) const;
+    /// The level's kept points (keptCount(level) of them; null when none): visit() hands out
+    /// pointers into this array, except for the open end.
+    const QPointF* keptPoints(int level) const;
 
     /// Calls draw(points, n) for each run of consecutive segments of the level's polyline
     /// whose bounds meet rect (chunks outside it are skipped whole; the open end runs to

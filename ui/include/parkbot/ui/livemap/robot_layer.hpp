@@ -64,6 +64,9 @@ public slots:
     /// No pose known (link lost for good, new trial): hides the robot.
     void clearPose();
 
+protected:
+    void viewScaleChanged() override;
+
 private:
     void place();
 

@@ -31,9 +31,8 @@ public:
     /// Robot time of the newest fix, s (NaN when empty).
     double lastTime_s() const;
     const IncrementalPolylineLod& lod() const { return lod_; }
-    /// Scene rect of the fixes (boundingRect() adds the pen's reach at the widest zoom; fit
-    /// the view to this one).
-    QRectF trackBounds() const { return bounds_; }
+    /// Scene rect of the fixes (boundingRect() is the whole scene; fit the view to this one).
+    QRectF trackBounds() const { return lod_.bounds(); }
     /// Points handed to the painter by the last paint (for tests and the benchmark).
     std::size_t lastPaintedPoints() const { return lastPainted_; }
     /// The level a paint at pixelsPerMetre uses.
@@ -54,7 +53,6 @@ private:
     std::vector<GeoPoint> geo_;
     std::vector<double> t_s_;
     IncrementalPolylineLod lod_;
-    QRectF bounds_;
     std::size_t lastPainted_ = 0;
 };
 

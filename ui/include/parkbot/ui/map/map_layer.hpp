@@ -47,9 +47,23 @@ public:
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
+    /// The zoom of the view showing the layer, pixels per metre (MapView sets it at every zoom).
+    /// Layers that draw in pixels size their bounding rects by it: the map repaints only what
+    /// changed, so a bounding rect sized for the widest zoom would repaint the whole view.
+    double viewScale_pxPerMetre() const { return viewScale_pxPerMetre_; }
+    void setViewScale(double pxPerMetre);
+    /// The widest zoom a view allows (MapView::kMinPixelsPerMetre), the scale before any view.
+    static constexpr double kWidestViewScale_pxPerMetre = 0.15;
+
+protected:
+    /// Called after the view's zoom changed; a layer whose bounding rect depends on it calls
+    /// prepareGeometryChange() here (and for its pixel-sized children).
+    virtual void viewScaleChanged() {}
+
 private:
     QString id_;
     QString name_;
+    double viewScale_pxPerMetre_ = kWidestViewScale_pxPerMetre;
 };
 
 } // namespace parkbot::ui::map

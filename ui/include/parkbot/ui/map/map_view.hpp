@@ -10,6 +10,7 @@
 
 #include "parkbot/geo/point.hpp"
 #include "parkbot/ui/map/map_frame.hpp"
+#include "parkbot/ui/map/map_layer.hpp"
 
 #include <QGraphicsView>
 #include <QList>
@@ -23,7 +24,7 @@ class MapTool;
 class MapView : public QGraphicsView {
     Q_OBJECT
 public:
-    static constexpr double kMinPixelsPerMetre = 0.15;
+    static constexpr double kMinPixelsPerMetre = MapLayer::kWidestViewScale_pxPerMetre;
     static constexpr double kMaxPixelsPerMetre = 200.0;
     /// Scene extent around the origin, metres (keeps scroll bar ranges inside int).
     static constexpr double kSceneHalfExtent_m = 100000.0;
@@ -94,6 +95,12 @@ protected:
 
 private:
     struct ToolEvent;
+    /// Raises QPixmapCache's limit (never lowers it) so the device-cached layers' pixmaps for
+    /// this viewport all fit at once.
+    void fitPixmapCacheToLayers();
+    /// Sets the view's scale and tells every layer (MapLayer::setViewScale).
+    void applyScale(double pxPerMetre);
+
     bool forwardToTool(QMouseEvent* event, int kind);
     void panBy(QPoint deltaPx);
 

@@ -1,0 +1,25 @@
+#pragma once
+// Text that changes several times a second in a word-wrapped label, without moving the panel
+// around it: the label keeps the height of the tallest text it has shown at its width and
+// never shrinks back. A value flipping between one and two lines otherwise relayouts its panel
+// at every flip and resizes what shares the panel (the camera's chart: 13-24 ms of GUI thread
+// per flip, measured by station_gui_gap_bench under X11).
+
+#include <QLabel>
+#include <QString>
+
+namespace parkbot::ui {
+
+inline void setSteadyText(QLabel* label, const QString& text)
+{
+    if (label->text() == text)
+        return;
+    label->setText(text);
+    if (!label->wordWrap() || label->width() <= 0)
+        return;
+    const int h = label->heightForWidth(label->width());
+    if (h > label->minimumHeight())
+        label->setMinimumHeight(h);
+}
+
+} // namespace parkbot::ui
