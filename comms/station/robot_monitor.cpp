@@ -90,14 +90,11 @@ void RobotMonitor::setVehicle(vehicle::VehicleSession* v)
 
 QString holdReasonFromStatusText(const QString& text)
 {
+    // The robot announces each state it enters as "<state>: <reason>" (TelemetryPublisher).
     static const QString kHolding = QStringLiteral("holding: ");
-    const qsizetype at = text.lastIndexOf(kHolding);
-    if (at < 0)
+    if (!text.startsWith(kHolding))
         return {};
-    QString why = text.mid(at + kHolding.size()).trimmed();
-    if (why.endsWith(QLatin1Char(')')) && !why.contains(QLatin1Char('(')))
-        why.chop(1); // "paused (still holding: geofence)"
-    return why;
+    return text.mid(text.lastIndexOf(kHolding) + kHolding.size()).trimmed();
 }
 
 void RobotMonitor::noteRoundTrip(double ms) { snap_.roundTrip_ms = ms; }

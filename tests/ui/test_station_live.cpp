@@ -111,7 +111,7 @@ void TestStationLive::readinessReasons()
     QCOMPARE(holdReasonFromStatusText(QStringLiteral("holding: holding: localisation lost")), QStringLiteral("localisation lost"));
     QCOMPARE(holdReasonFromStatusText(QStringLiteral("holding: started, holding: geofence, low battery")),
              QStringLiteral("geofence, low battery"));
-    QCOMPARE(holdReasonFromStatusText(QStringLiteral("paused: paused (still holding: geofence)")), QStringLiteral("geofence"));
+    QCOMPARE(holdReasonFromStatusText(QStringLiteral("paused: paused (still holding: geofence)")), QString()); // not holding
     QCOMPARE(holdReasonFromStatusText(QStringLiteral("running: pickup done")), QString());
     in.robot.linkAlive = true;
     in.robot.missionState = int(MS::Holding);

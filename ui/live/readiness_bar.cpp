@@ -2,8 +2,8 @@
 
 #include "parkbot/comms/station/readiness.hpp"
 
-#include <QHBoxLayout>
 #include <QFontMetrics>
+#include <QHBoxLayout>
 #include <QLabel>
 
 #include <algorithm>

@@ -23,8 +23,8 @@ const QColor kHoldColour(0xc6, 0x28, 0x28);
 /// y up the screen is ahead. Its drawn size never falls below kMinSymbol_px.
 class RobotSymbolItem : public QGraphicsItem {
 public:
-    explicit RobotSymbolItem(const map::MapLayer* layer)
-        : QGraphicsItem(const_cast<map::MapLayer*>(layer))
+    explicit RobotSymbolItem(map::MapLayer* layer)
+        : QGraphicsItem(layer)
         , layer_(layer)
     {
         setAcceptedMouseButtons(Qt::NoButton);

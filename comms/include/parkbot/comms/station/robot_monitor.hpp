@@ -23,9 +23,9 @@ namespace parkbot::comms::station {
 /// Radio budget of a 57,600 baud telemetry radio, both directions together (DESIGN.md §5).
 inline constexpr double kRadioBudget_Bps = 5000.0;
 
-/// The failsafes a robot's STATUSTEXT says it holds for: "holding: holding: localisation lost"
-/// and "holding: started, holding: geofence" give what follows the last "holding: "; empty when
-/// the text names no hold.
+/// The failsafes a robot holds for, from the STATUSTEXT announcing that it entered holding:
+/// "holding: holding: localisation lost" and "holding: started, holding: geofence" give what
+/// follows the last "holding: "; any other text (another state's) gives an empty string.
 QString holdReasonFromStatusText(const QString& text);
 
 struct RobotSnapshot {
