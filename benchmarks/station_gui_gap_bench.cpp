@@ -12,8 +12,8 @@
 //     K 1 (default): the robot in real time, its streams at their default rates (docs/protocol.md
 //     "Radio budget"); the demo's own speed-up (e.g. 20) multiplies the robot's event rates.
 // Run under xvfb-run -a -s "-screen 0 1920x1080x24" (a real X server at a desk's size: the
-// figures that count), or with QT_QPA_PLATFORM=offscreen (an 800 x 600 screen: the window is
-// clamped to it and the map shrinks to 200 px wide, so it paints far less). The first line
+// figures that count), or with QT_QPA_PLATFORM=offscreen (its small screen clamps the window,
+// measured 796 x 796, and the map shrinks to 200 px wide, so it paints far less). The first line
 // printed says which. Every resize of the map during the run is listed with the widgets whose
 // size changed (a resize repaints every cached layer).
 #include "station.hpp"
@@ -126,11 +126,23 @@ private:
     std::vector<SlowEvent> slow_, parts_;
 };
 
-/// Every resize of the map's viewport while measuring: a resize moves the view's device transform,
-/// and that repaints every device-cached layer from scratch.
+/// Every resize of the map's viewport while measuring, with the widgets whose size changed since
+/// the last look (a resize moves the view's device transform, and that repaints every
+/// device-cached layer from scratch).
 class ResizeLog : public QObject {
 public:
-    ResizeLog(const QElapsedTimer* clock, const double* from) : clock_(clock), from_(from) {}
+    ResizeLog(QWidget* window, const QElapsedTimer* clock, const double* from)
+        : window_(window), clock_(clock), from_(from)
+    {
+    }
+    /// Remembers every visible widget's size (called when measuring starts and at each resize).
+    void snapshot()
+    {
+        sizes_.clear();
+        for (const QWidget* c : window_->findChildren<QWidget*>())
+            if (c->isVisible())
+                sizes_.insert(c, c->size());
+    }
     bool eventFilter(QObject* o, QEvent* e) override
     {
         if (e->type() == QEvent::Resize && *from_ >= 0) {
@@ -139,26 +151,26 @@ public:
                                  .arg((double(clock_->nsecsElapsed()) * 1e-6 - *from_) * 1e-3, 0, 'f', 3)
                                  .arg(r->oldSize().width()).arg(r->oldSize().height())
                                  .arg(r->size().width()).arg(r->size().height()));
-            QWidget* w = static_cast<QWidget*>(o)->window();
-            for (QWidget* c : w->findChildren<QWidget*>()) {
-                if (!c->isVisible() || c->height() < 1) continue;
-                const QString key = QString::asprintf("%p", static_cast<void*>(c));
-                const QString geo = QStringLiteral("%1x%2").arg(c->width()).arg(c->height());
-                if (sizes_.contains(key) && sizes_[key] != geo)
-                    lines_.push_back(QStringLiteral("   %1 '%2' (in %3) %4 -> %5").arg(QLatin1String(c->metaObject()->className()), c->objectName(),
-                        c->parentWidget() ? c->parentWidget()->objectName() : QString(), sizes_[key], geo));
-                sizes_[key] = geo;
+            for (const QWidget* c : window_->findChildren<QWidget*>()) {
+                const auto it = sizes_.constFind(c);
+                if (c->isVisible() && it != sizes_.cend() && *it != c->size())
+                    lines_.push_back(QStringLiteral("   %1 '%2' (in %3) %4x%5 -> %6x%7")
+                                         .arg(QLatin1String(c->metaObject()->className()), c->objectName(),
+                                              c->parentWidget() ? c->parentWidget()->objectName() : QString())
+                                         .arg(it->width()).arg(it->height()).arg(c->width()).arg(c->height()));
             }
+            snapshot();
         }
         return QObject::eventFilter(o, e);
     }
     const QStringList& lines() const { return lines_; }
 
 private:
+    QWidget* window_;
     const QElapsedTimer* clock_;
     const double* from_;
     QStringList lines_;
-    QHash<QString, QString> sizes_;
+    QHash<const QWidget*, QSize> sizes_;
 };
 
 } // namespace
@@ -223,7 +235,7 @@ int main(int argc, char** argv)
         if (now - measuredFrom >= measure_s * 1000)
             QApplication::quit();
     });
-    ResizeLog resizes(&clock, &measuredFrom);
+    ResizeLog resizes(station.window(), &clock, &measuredFrom);
     station.window()->mapView()->viewport()->installEventFilter(&resizes);
     auto* demo = station.live() ? station.live()->demo() : nullptr;
     if (!demo) {
@@ -232,6 +244,7 @@ int main(int argc, char** argv)
     }
     QObject::connect(demo, &parkbot::comms::station::DemoController::running, &app, [&] {
         measuredFrom = double(clock.nsecsElapsed()) * 1e-6;
+        resizes.snapshot();
         app.startTiming(&clock);
         tick.start();
     });
@@ -256,8 +269,8 @@ int main(int argc, char** argv)
     long over16Busy = 0; // gaps over 16 ms in which the GUI thread itself ran over 16 ms of CPU
     for (std::size_t i = 0; i < gaps.size(); ++i)
         over16Busy += gaps[i] > 16.0 && gapCpu[i] > 16.0 ? 1 : 0;
-    // The geometry matters: the offscreen platform's screen is 800 x 600, so there the window is
-    // clamped and the map shrinks to its minimum; under xvfb-run at 1920 x 1080 it is as on a desk.
+    // The geometry matters: the offscreen platform clamps the window and the map shrinks to its
+    // minimum; under xvfb-run at 1920 x 1080 it is as on a desk.
     const QWidget* mapViewport = station.window()->mapView()->viewport();
     std::printf("platform %s, window %d x %d, map viewport %d x %d\n", qPrintable(QGuiApplication::platformName()),
                 station.window()->width(), station.window()->height(), mapViewport->width(), mapViewport->height());

@@ -94,8 +94,7 @@ void CoverageLayer::setGrid(const planning::CoverageGrid& grid, const LocalFrame
     freeCells_ = grid_->freeCount();
     covered_.assign(grid_->cells.size(), 0);
     coveredCells_ = 0;
-    dirtyI0_ = 1;
-    dirtyI1_ = 0;
+    dirtyCells_ = QRect();
     allocateTiles();
     computeTransform();
     lastPatchUv_.reset();
@@ -195,15 +194,7 @@ void CoverageLayer::setCovered(int i, int j)
         return;
     covered_[idx] = 1;
     ++coveredCells_;
-    if (dirtyI0_ > dirtyI1_) {
-        dirtyI0_ = dirtyI1_ = i;
-        dirtyJ0_ = dirtyJ1_ = j;
-    } else {
-        dirtyI0_ = std::min(dirtyI0_, i);
-        dirtyI1_ = std::max(dirtyI1_, i);
-        dirtyJ0_ = std::min(dirtyJ0_, j);
-        dirtyJ1_ = std::max(dirtyJ1_, j);
-    }
+    dirtyCells_ |= QRect(i, j, 1, 1);
     const int tx = i / kTileCells;
     const int ty = j / kTileCells;
     QImage& tile = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx];
@@ -289,15 +280,13 @@ void CoverageLayer::sweepPolygon(const std::vector<Point2>& ringInFieldFrame, do
 
 void CoverageLayer::updateDirtyCells()
 {
-    if (dirtyI0_ > dirtyI1_)
+    if (dirtyCells_.isNull())
         return;
     // One cell more on each side: a filtered (sub-pixel) tile bleeds into its neighbours.
+    const QRect cells = dirtyCells_.adjusted(-1, -1, 1, 1);
+    dirtyCells_ = QRect();
     const double c = grid_->spec.cell_m;
-    const QRectF uv(grid_->u0_m + (dirtyI0_ - 1) * c, grid_->v0_m + (dirtyJ0_ - 1) * c, (dirtyI1_ - dirtyI0_ + 3) * c,
-                    (dirtyJ1_ - dirtyJ0_ + 3) * c);
-    dirtyI0_ = 1;
-    dirtyI1_ = 0;
-    update(gridToScene_.mapRect(uv));
+    update(gridToScene_.mapRect(QRectF(grid_->u0_m + cells.x() * c, grid_->v0_m + cells.y() * c, cells.width() * c, cells.height() * c)));
 }
 
 void CoverageLayer::breakSweep()
@@ -313,8 +302,7 @@ void CoverageLayer::resetCoverage()
     for (QImage& t : tiles_)
         t = QImage();
     coveredCells_ = 0;
-    dirtyI0_ = 1;
-    dirtyI1_ = 0;
+    dirtyCells_ = QRect();
     lastPatchUv_.reset();
     rateSamples_.clear();
     eta_s_ = -1.0;

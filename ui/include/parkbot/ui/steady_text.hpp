@@ -1,9 +1,9 @@
 #pragma once
 // Text that changes several times a second in a word-wrapped label, without moving the panel
 // around it: the label keeps the height of the tallest text it has shown at its width and
-// never shrinks back. A value flipping between one and two lines otherwise relayouts its panel
-// at every flip and resizes what shares the panel (the camera's chart: 13-24 ms of GUI thread
-// per flip, measured by station_gui_gap_bench under X11).
+// never shrinks back. A value flipping between one and two lines otherwise relays out its panel
+// at every flip and can resize what shares the panel (the camera's chart); station_gui_gap_bench
+// under X11 saw 13-24 ms layouts of the camera dock and the window before this, none after.
 
 #include <QLabel>
 #include <QString>

@@ -21,6 +21,7 @@
 #include "parkbot/ui/map/map_layer.hpp"
 
 #include <QImage>
+#include <QRect>
 #include <QTransform>
 
 #include <deque>
@@ -101,8 +102,9 @@ private:
     QTransform gridToScene_; ///< grid (u, v) metres -> scene
     std::size_t freeCells_ = 0;
     std::size_t coveredCells_ = 0;
-    /// Cells newly covered since the last repaint request, as an index box (empty: i0 > i1).
-    int dirtyI0_ = 1, dirtyI1_ = 0, dirtyJ0_ = 1, dirtyJ1_ = 0;
+    /// Cells newly covered since the last repaint request, as a box of cell indices (x = i,
+    /// y = j; null when none).
+    QRect dirtyCells_;
     /// Asks the map to repaint the newly covered cells only (a sweep changes a few cells).
     void updateDirtyCells();
 
