@@ -2,6 +2,7 @@
 // Patch crops of labelled grass photos in the paper's trash/ no-trash/ layout, split by photo
 // (app/dataset/dataset_builder.hpp says what is written).
 #include "cli_support.hpp"
+#include "cmd_dataset_capture.hpp"
 #include "command_registry.hpp"
 
 #include "dataset_builder.hpp"
@@ -151,7 +152,12 @@ int build(const QStringList& args)
 int dataset(const QStringList& args)
 {
     return dispatchSubcommand(QStringLiteral("dataset"), args,
-                              {{"build", "parkbot dataset build SRC OUT [--seed S] [--size PX] [--replace] [--json]", build}});
+                              {{"build", "parkbot dataset build SRC OUT [--seed S] [--size PX] [--replace] [--json]", build},
+                               {"capture",
+                                "parkbot dataset capture --link URL --label trash|no-trash|off [--every N] [--seconds S] [--keep] [--json]",
+                                datasetCapture},
+                               {"split", "parkbot dataset split CAPTURE OUT [--seed S] [--block-s S] [--guard-s S] [--replace] [--json]",
+                                datasetSplit}});
 }
 
 const CommandRegistration registration("dataset", dataset);

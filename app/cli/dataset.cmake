@@ -1,6 +1,7 @@
 # Training datasets and training: parkbot dataset build (app/dataset), parkbot train (runs
 # tools/train/train.py; training only, inference never needs Python).
-target_sources(parkbot PRIVATE ${CMAKE_CURRENT_LIST_DIR}/cmd_dataset.cpp ${CMAKE_CURRENT_LIST_DIR}/cmd_train.cpp)
+target_sources(parkbot PRIVATE ${CMAKE_CURRENT_LIST_DIR}/cmd_dataset.cpp ${CMAKE_CURRENT_LIST_DIR}/cmd_dataset_capture.cpp
+                               ${CMAKE_CURRENT_LIST_DIR}/cmd_train.cpp)
 target_link_libraries(parkbot PRIVATE parkbot_dataset)
 # Only cmd_train.cpp needs the script's path (a target-wide definition would rebuild every command).
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/cmd_train.cpp PROPERTIES

@@ -3,6 +3,8 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(parkbot_dataset STATIC
   dataset_builder.cpp
+  capture_index.cpp
+  capture_split.cpp
   patch_sampler.cpp
   photo_split.cpp
   synthetic_litter.cpp

@@ -85,31 +85,6 @@ std::vector<Photo> loadPhotos(const fs::path& src, int maxPhotos)
     return photos;
 }
 
-void prepareOut(const fs::path& out, bool replace)
-{
-    std::error_code ec;
-    if (fs::exists(out, ec)) {
-        if (!fs::is_directory(out, ec))
-            throw Error(out.string() + ": exists and is not a folder");
-        if (!fs::is_empty(out, ec)) {
-            if (!replace)
-                throw Error(out.string() + ": folder is not empty (--replace replaces a dataset built before)");
-            if (!fs::exists(out / "manifest.csv", ec))
-                throw Error(out.string() + ": not empty and holds no manifest.csv: not replacing a folder "
-                                           "that is not a dataset");
-            fs::remove_all(out, ec);
-            if (ec)
-                throw Error(out.string() + ": cannot remove the old dataset: " + ec.message());
-        }
-    }
-    for (const char* set : {"train", "val", "test"})
-        for (const char* label : {"trash", "no-trash"}) {
-            fs::create_directories(out / set / label, ec);
-            if (ec)
-                throw Error((out / set / label).string() + ": cannot create: " + ec.message());
-        }
-}
-
 std::string joinTags(std::initializer_list<std::pair<bool, const char*>> tags)
 {
     std::string s;
@@ -191,6 +166,31 @@ void writeBuildJson(const fs::path& out, const fs::path& src, const BuildOptions
 
 } // namespace
 
+void prepareDatasetFolder(const fs::path& out, bool replace)
+{
+    std::error_code ec;
+    if (fs::exists(out, ec)) {
+        if (!fs::is_directory(out, ec))
+            throw Error(out.string() + ": exists and is not a folder");
+        if (!fs::is_empty(out, ec)) {
+            if (!replace)
+                throw Error(out.string() + ": folder is not empty (--replace replaces a dataset built before)");
+            if (!fs::exists(out / "manifest.csv", ec))
+                throw Error(out.string() + ": not empty and holds no manifest.csv: not replacing a folder "
+                                           "that is not a dataset");
+            fs::remove_all(out, ec);
+            if (ec)
+                throw Error(out.string() + ": cannot remove the old dataset: " + ec.message());
+        }
+    }
+    for (const char* set : {"train", "val", "test"})
+        for (const char* label : {"trash", "no-trash"}) {
+            fs::create_directories(out / set / label, ec);
+            if (ec)
+                throw Error((out / set / label).string() + ": cannot create: " + ec.message());
+        }
+}
+
 BuildSummary buildDataset(const std::string& srcText, const std::string& outText, const BuildOptions& options,
                           const ProgressFn& progress)
 {
@@ -216,7 +216,7 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
             }
     }
 
-    prepareOut(out, options.replace);
+    prepareDatasetFolder(out, options.replace);
     BuildSummary summary;
     summary.photos = static_cast<int>(photos.size());
     for (const Photo& p : photos)

@@ -19,6 +19,7 @@
 #include "photo_split.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -54,6 +55,10 @@ struct BuildSummary {
 };
 
 using ProgressFn = std::function<void(const std::string&)>;
+
+/// OUT made ready for a dataset: created with train|val|test/trash|no-trash; a non-empty OUT is
+/// an error unless replace and it holds a manifest.csv (a dataset made before, then removed).
+void prepareDatasetFolder(const std::filesystem::path& out, bool replace);
 
 /// Builds the dataset; throws parkbot::Error naming the file (and line) for bad input: a missing
 /// SRC or SRC/images, a photo that does not decode, a malformed label line, an OUT that is not empty.

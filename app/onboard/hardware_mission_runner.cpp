@@ -38,6 +38,7 @@ HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, cons
     , telemetry_(endpoint_, link, field_)
     , rtcm_(link)
     , manualPickup_(endpoint_, pickupHardware())
+    , capture_(endpoint_, options_.captureDir)
 {
     clock_.start();
     telemetry_.setModelReport(classifier_.statusText());
@@ -170,6 +171,8 @@ void HardwareMissionRunner::onFrame(const cv::Mat& bgr)
     lastFrame_s_ = now_s();
     if (autonomy_->wantsFrames())
         autonomy_->addFrame(lastFrame_s_, bgr);
+    if (capture_.takesFrame())
+        capture_.save(bgr, captureContext(lastFrame_s_, *autonomy_, field_));
 }
 
 void HardwareMissionRunner::tick()
@@ -193,6 +196,7 @@ void HardwareMissionRunner::tick()
     // receiver may have a radio of its own).
     telemetry_.setReceiverStatus(satellites_, correctionAge_s_, t - lastLinkRtcm_s_ < 10.0 ? 1 : 0);
     telemetry_.publishStatus(status);
+    capture_.poll(t);
     checkDevices(t);
     if (t - lastPlanReport_s_ >= 2.0) {
         if (qEnvironmentVariableIsSet("PARKBOT_ONBOARD_DEBUG")) // a status line every 2 s on stderr

@@ -10,6 +10,7 @@
 
 #include "actuator_bridge.hpp"
 #include "camera_source.hpp"
+#include "capture_service.hpp"
 #include "manual_pickup.hpp"
 #include "onboard_classifier.hpp"
 #include "onboard_options.hpp"
@@ -70,6 +71,7 @@ private:
     TelemetryPublisher telemetry_;
     comms::vehicle::RtcmReceiver rtcm_;
     ManualPickup manualPickup_; ///< MAV_CMD_USER_2: the rake and brush by hand
+    CaptureService capture_;    ///< --capture-dir: frames saved under the station's label
     QTimer timer_;
 
     QHash<QString, double> lastReported_s_;

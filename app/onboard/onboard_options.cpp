@@ -96,7 +96,12 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
                                      QStringLiteral("LOOK"));
     const QCommandLineOption capsOnly(QStringLiteral("caps-only"),
                                       QStringLiteral("Simulate only bottle caps as litter (small-item recall)."));
-    parser.addOptions({cameraRate, simLook, capsOnly});
+    const QCommandLineOption captureDir(
+        QStringLiteral("capture-dir"),
+        QStringLiteral("Dataset capture: save camera frames in DIR/trash and DIR/no-trash (index DIR/capture.csv) while "
+                       "the station sets a label (parameter CAP_LABEL); without it capture is off on this robot."),
+        QStringLiteral("DIR"));
+    parser.addOptions({cameraRate, simLook, capsOnly, captureDir});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -167,6 +172,13 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
         }
     }
     o.capsOnly = parser.isSet(capsOnly);
+    if (parser.isSet(captureDir)) {
+        o.captureDir = parser.value(captureDir);
+        if (o.captureDir.isEmpty()) {
+            *error = QStringLiteral("--capture-dir: expected a folder");
+            ok = false;
+        }
+    }
     o.signingKeyFile = parser.value(signingKey);
     o.signingAllowUnsigned = parser.isSet(signingAllowUnsigned);
     if (o.signingAllowUnsigned && o.signingKeyFile.isEmpty()) {

@@ -32,6 +32,9 @@ struct OnboardOptions {
     /// "auto": flat for --model colour, photo for a learned model.
     QString simLook = QStringLiteral("auto");
     bool capsOnly = false;     ///< sim: only bottle caps as litter (small-item recall)
+    /// Dataset capture (frame_capture.hpp): camera frames are saved here under the label the
+    /// station sets (CAP_LABEL); empty: capture is not enabled on this robot.
+    QString captureDir;
     /// Where the simulated receiver's corrections come from: the simulator's own base station, or
     /// RTCM the station relays over the link (GPS_RTCM_DATA), as on the real robot.
     bool correctionsFromLink = false;

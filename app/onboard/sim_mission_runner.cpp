@@ -73,6 +73,7 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     , rtcm_(link)
     , manual_(link, comms::vehicle::kRobotSysid)
     , manualPickup_(endpoint_, pickupHardware())
+    , capture_(endpoint_, options_.captureDir)
 {
     placeRobotAtPlanStart();
     telemetry_.setModelReport(classifier_.statusText());
@@ -264,6 +265,7 @@ void SimMissionRunner::tick()
     }
     if (k <= 0)
         simBudget_s_ = 0;
+    capture_.poll(rig_->now_s());
     if (options_.truthRate_Hz > 0 && wall_s - lastLiveTruthWall_s_ >= 1.0 / options_.truthRate_Hz)
         reportTruth(true);
     if (wall_s - lastPlanReport_s_ >= 2.0) {
@@ -305,8 +307,14 @@ bool SimMissionRunner::stepOnce()
         fix.antenna_m = worldToPlan(fix.antenna_m);
         autonomy_->addGnss(fix);
     }
-    if (s.frameDue && autonomy_->wantsFrames())
-        autonomy_->addFrame(t, rig_->renderFrame());
+    const bool capture = s.frameDue && capture_.takesFrame();
+    if (s.frameDue && (autonomy_->wantsFrames() || capture)) { // rendered once for both
+        const cv::Mat frame = rig_->renderFrame();
+        if (autonomy_->wantsFrames())
+            autonomy_->addFrame(t, frame);
+        if (capture)
+            capture_.save(frame, captureContext(t, *autonomy_, field_));
+    }
     autonomy_->batteryLevel(t, s.battery_percent);
     command_ = autonomy_->step(t);
     // A pickup ended from outside (abort, e-stop) leaves its rake cycle to finish by itself;

@@ -10,6 +10,7 @@
 // cross between them (GNSS fixes in, rake targets out, truth for scoring) are converted through
 // WGS84.
 
+#include "capture_service.hpp"
 #include "command_bridge.hpp"
 #include "onboard_classifier.hpp"
 #include "manual_pickup.hpp"
@@ -87,6 +88,7 @@ private:
     comms::vehicle::RtcmReceiver rtcm_;
     comms::vehicle::ManualControlReceiver manual_;
     ManualPickup manualPickup_; ///< MAV_CMD_USER_2: the rake and brush by hand
+    CaptureService capture_;    ///< --capture-dir: frames saved under the station's label
     QTimer timer_;
     QElapsedTimer wall_;
     autonomy::DriveCommand command_;

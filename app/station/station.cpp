@@ -336,7 +336,7 @@ void Station::arrangeDocks()
     window_->addDockWidget(Qt::RightDockWidgetArea, planning);
     window_->addDockWidget(Qt::RightDockWidgetArea, commands, Qt::Vertical);
     QDockWidget* last = planning;
-    for (const char* name : {"dockStatus", "dockConnection", "dockRtk", "dockBoundary"})
+    for (const char* name : {"dockStatus", "dockConnection", "dockRtk", "dockBoundary", "dockCapture"})
         if (QDockWidget* w = dock(name)) {
             window_->tabifyDockWidget(last, w);
             last = w;

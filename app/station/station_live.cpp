@@ -22,6 +22,7 @@
 #include "parkbot/records/trial_recorder.hpp"
 #include "parkbot/records/trial_store.hpp"
 #include "parkbot/records/utc_time.hpp"
+#include "parkbot/ui/live/capture_panel.hpp"
 #include "parkbot/ui/live/command_panel.hpp"
 #include "parkbot/ui/live/connection_widget.hpp"
 #include "parkbot/ui/live/manual_drive_controller.hpp"
@@ -194,6 +195,12 @@ void StationLive::buildPanels()
     window_.addPanel(camera_, tr("Camera"), Qt::LeftDockWidgetArea, QStringLiteral("dockCamera"));
     window_.addPanel(rtkPanel, tr("RTK corrections"), Qt::RightDockWidgetArea, QStringLiteral("dockRtk"));
     window_.addPanel(boundaryWidget, tr("Record boundary"), Qt::RightDockWidgetArea, QStringLiteral("dockBoundary"));
+    auto* capture = new ui::live::CapturePanel;
+    capture->attach(&live_->capture());
+    window_.addPanel(capture, tr("Dataset capture"), Qt::RightDockWidgetArea, QStringLiteral("dockCapture"));
+    connect(&live_->capture(), &comms::station::CaptureController::requestFinished, this, [this](bool ok, const QString& m) {
+        report(ok ? kInfo : kWarning, ok ? m : tr("Capture: %1").arg(m));
+    });
     drive_ = new ui::live::ManualDriveController(window_.mapView(), this);
 
     auto* coverageLabel = new QLabel(&window_);

@@ -80,5 +80,16 @@
       <field type="uint32_t" name="correction_age_ms" units="ms">Age of the newest corrections the receiver has, UINT32_MAX none received or unknown.</field>
       <field type="uint8_t" name="correction_source">0 unknown, 1 relayed by the station (GPS_RTCM_DATA), 2 the robot's own (the receiver's radio; in simulation the simulator's base station).</field>
     </message>
+    <message id="52006" name="PARKBOT_CAPTURE_STATUS">
+      <description>Dataset capture on the robot: full camera frames saved onboard (never sent over the radio) under the label the station set with the CAP_LABEL parameter.</description>
+      <field type="uint64_t" name="time_usec" units="us">Robot time, since boot.</field>
+      <field type="uint32_t" name="frames_trash">Frames saved under trash/ in the capture folder (this run and earlier ones).</field>
+      <field type="uint32_t" name="frames_no_trash">Frames saved under no-trash/.</field>
+      <field type="uint32_t" name="frames_dropped">Frames not saved because the writer was behind, since the robot started.</field>
+      <field type="uint32_t" name="free_mb" units="MiB">Free space where the frames go, UINT32_MAX unknown.</field>
+      <field type="uint16_t" name="every">One frame saved in this many camera frames.</field>
+      <field type="uint8_t" name="label">0 off, 1 trash, 2 no-trash.</field>
+      <field type="uint8_t" name="state">0 not enabled on this robot (no capture folder), 1 ready, 2 capturing, 3 stopped by an error (STATUSTEXT says which).</field>
+    </message>
   </messages>
 </mavlink>

@@ -15,6 +15,7 @@ LiveStation::LiveStation(QSettings* settings, QObject* parent)
     });
     connect(connection_.get(), &ConnectionManager::closed, this, [this] {
         run_.setVehicle(nullptr, nullptr);
+        capture_.setVehicle(nullptr, nullptr);
         readiness_.setLinkOpen(false);
         emit monitorChanged(nullptr);
         monitor_.reset();
@@ -23,6 +24,7 @@ LiveStation::LiveStation(QSettings* settings, QObject* parent)
         if (monitor_)
             monitor_->setVehicle(v);
         run_.setVehicle(connection_->link(), v);
+        capture_.setVehicle(connection_->link(), v);
         readiness_.setRobotKnown(v != nullptr);
     });
     connect(&run_, &RunController::fieldLoadedChanged, &readiness_, &Readiness::setFieldLoaded);
@@ -37,6 +39,7 @@ LiveStation::LiveStation(QSettings* settings, QObject* parent)
 LiveStation::~LiveStation()
 {
     run_.setVehicle(nullptr, nullptr);
+    capture_.setVehicle(nullptr, nullptr);
     connection_->disconnectLink();
 }
 

@@ -20,6 +20,8 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/demo_controller.cpp
   ${_pb_station_inc}/live_station.hpp
   ${CMAKE_CURRENT_LIST_DIR}/live_station.cpp
+  ${_pb_station_inc}/capture_controller.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/capture_controller.cpp
   ${_pb_station_inc}/boundary_recorder.hpp
   ${CMAKE_CURRENT_LIST_DIR}/boundary_recorder.cpp
 )

@@ -45,6 +45,19 @@ std::optional<float> ParamServer::value(const std::string& name) const
     return params_[it->second].value;
 }
 
+bool ParamServer::setOwn(const std::string& name, float value)
+{
+    const auto it = byName_.find(name);
+    if (it == byName_.end())
+        return false;
+    Parameter& p = params_[it->second];
+    if (!(value >= p.min && value <= p.max))
+        return false;
+    p.value = value;
+    sendValue(it->second);
+    return true;
+}
+
 void ParamServer::sendValue(std::size_t index)
 {
     const Parameter& p = params_[index];

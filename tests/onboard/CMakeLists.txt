@@ -31,3 +31,10 @@ parkbot_add_qt_test(NAME test_onboard_planning
                             ${PROJECT_SOURCE_DIR}/app/onboard/onboard_planning.hpp
                     LIBS parkbot_comms parkbot_core parkbot_test_relay parkbot_testsupport LABEL integration TIMEOUT 120)
 target_include_directories(test_onboard_planning PRIVATE ${PROJECT_SOURCE_DIR}/app/onboard ${PROJECT_SOURCE_DIR}/tests/link)
+
+# The robot's dataset capture writer (app/onboard/frame_capture) on real files.
+parkbot_add_qt_test(NAME test_frame_capture
+                    SOURCES test_frame_capture.cpp ${PARKBOT_ONBOARD_DIR}/frame_capture.cpp ${PARKBOT_ONBOARD_DIR}/frame_capture.hpp
+                    LIBS parkbot_core parkbot_dataset opencv_core opencv_imgproc opencv_imgcodecs LABEL unit TIMEOUT 60)
+target_include_directories(test_frame_capture PRIVATE ${PARKBOT_ONBOARD_DIR})
+target_include_directories(test_frame_capture SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

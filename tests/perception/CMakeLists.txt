@@ -12,3 +12,6 @@ add_dependencies(test_perception_cli parkbot parkbot-onboard)
 parkbot_add_qt_test(NAME test_dataset_build SOURCES test_dataset_build.cpp
                     LIBS parkbot_dataset parkbot_testsupport opencv_imgcodecs opencv_imgproc LABEL integration TIMEOUT 120)
 add_dependencies(test_dataset_build parkbot)
+# A robot's capture folder made into a dataset (parkbot dataset split).
+parkbot_add_qt_test(NAME test_capture_split SOURCES test_capture_split.cpp
+                    LIBS parkbot_dataset parkbot_testsupport opencv_imgcodecs opencv_imgproc LABEL unit TIMEOUT 60)

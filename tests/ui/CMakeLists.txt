@@ -18,6 +18,10 @@ parkbot_add_qt_test(NAME test_field_editor SOURCES test_field_editor.cpp LIBS pa
 # Supervising the real parkbot-onboard --sim child live: connect, upload, hold-to-confirm, e-stop, manual drive, link loss, the demo.
 parkbot_add_qt_test(NAME test_station_live SOURCES test_station_live.cpp LIBS parkbot_ui_live parkbot_testsupport Qt6::Widgets SQLite::SQLite3 LABEL integration TIMEOUT 240)
 add_dependencies(test_station_live parkbot-onboard)
+# Dataset capture: the capture panel and `parkbot dataset capture` against the real robot process.
+parkbot_add_qt_test(NAME test_capture SOURCES test_capture.cpp LIBS parkbot_ui_live parkbot_testsupport Qt6::Widgets
+                    LABEL integration TIMEOUT 180)
+add_dependencies(test_capture parkbot-onboard parkbot)
 # A run from the station against the real robot: rake and brush by hand, the fix badge's satellites and
 # correction age, the trial's commands from the upload on, and a station closing mid-run.
 parkbot_add_qt_test(NAME test_station_live_run SOURCES test_station_live_run.cpp

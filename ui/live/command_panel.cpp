@@ -1,5 +1,7 @@
 #include "parkbot/ui/live/command_panel.hpp"
 
+#include "parkbot/ui/sunlight_panel.hpp"
+
 #include "parkbot/comms/station/run_controller.hpp"
 #include "parkbot/mission/mission_state_machine.hpp"
 #include "parkbot/ui/live/hold_button.hpp"
@@ -17,12 +19,7 @@ CommandPanel::CommandPanel(QWidget* parent)
     : QFrame(parent)
 {
     setObjectName(QStringLiteral("commandPanel"));
-    setAutoFillBackground(true);
-    QPalette pal = palette();
-    pal.setColor(QPalette::Window, Qt::white);
-    pal.setColor(QPalette::WindowText, Qt::black);
-    setPalette(pal);
-    setFrameShape(QFrame::Box);
+    applySunlightLook(this);
     auto* outer = new QVBoxLayout(this);
 
     estop_ = new QPushButton(tr("E-STOP  (F1)"), this);

@@ -1,5 +1,7 @@
 #include "parkbot/ui/live/status_panel.hpp"
 
+#include "parkbot/ui/sunlight_panel.hpp"
+
 #include "parkbot/ui/steady_text.hpp"
 
 #include "parkbot/mission/mission_state_machine.hpp"
@@ -18,12 +20,7 @@ StatusPanel::StatusPanel(QWidget* parent)
     : QFrame(parent)
 {
     setObjectName(QStringLiteral("statusPanel"));
-    setAutoFillBackground(true);
-    QPalette pal = palette();
-    pal.setColor(QPalette::Window, Qt::white);
-    pal.setColor(QPalette::WindowText, Qt::black);
-    setPalette(pal);
-    setFrameShape(QFrame::Box);
+    applySunlightLook(this);
     auto* grid = new QGridLayout(this);
     grid->setColumnStretch(1, 1);
 

@@ -147,14 +147,15 @@ public:
     std::vector<AutonomyEvent> takeEvents();
     const mission::MissionStateMachine& mission() const { return mission_; }
     const std::string& classifierName() const { return classifierName_; }
+    /// The camera patch's centre for a pose estimate (local ENU metres), cameraLookAhead_m ahead.
+    Point2 patchCentre(const localization::PoseEstimate& pose) const;
 
 private:
     /// Where a pickup is: lining up, raking, or looking again after a cycle that missed.
     enum class PickupPhase { None, Approach, Raking, LookAgain };
 
     void note(double t_s, const mission::Transition& t);
-    /// The patch centre for a pose estimate, and a located item's position for that pose.
-    Point2 patchCentre(const localization::PoseEstimate& pose) const;
+    /// A located item's position for a pose estimate.
     std::optional<Point2> locatedItem(const localization::PoseEstimate& pose) const;
     /// True when a blob at `item` (or, unlocated, a patch at `patch`) is a finished pickup's item.
     bool isSettled(std::optional<Point2> item, Point2 patch) const;

@@ -191,4 +191,36 @@ struct ParkbotGnssStatus {
     }
 };
 
+/// PARKBOT_CAPTURE_STATUS (#52006): the robot's dataset capture (frames saved onboard under the
+/// operator's label), at 1 Hz.
+struct ParkbotCaptureStatus {
+    static constexpr std::uint32_t kId = 52006;
+    static constexpr const char* kName = "PARKBOT_CAPTURE_STATUS";
+    static constexpr std::uint8_t kCrcExtra = 115;
+    static constexpr std::uint32_t kFreeUnknown = 0xFFFFFFFFu;
+    enum Label : std::uint8_t { kOff = 0, kTrash = 1, kNoTrash = 2 };
+    enum State : std::uint8_t { kNotEnabled = 0, kReady = 1, kCapturing = 2, kFailed = 3 };
+
+    std::uint64_t time_usec = 0;        ///< us since robot boot
+    std::uint32_t frames_trash = 0;     ///< frames under trash/ in the capture folder
+    std::uint32_t frames_no_trash = 0;  ///< frames under no-trash/
+    std::uint32_t frames_dropped = 0;   ///< not saved (writer behind) since the robot started
+    std::uint32_t free_mb = kFreeUnknown; ///< MiB free where the frames go
+    std::uint16_t every = 1;            ///< one frame saved in this many camera frames
+    std::uint8_t label = kOff;          ///< Label
+    std::uint8_t state = kNotEnabled;   ///< State
+
+    template <class V> void visit(V& v)
+    {
+        v("time_usec", time_usec);
+        v("frames_trash", frames_trash);
+        v("frames_no_trash", frames_no_trash);
+        v("frames_dropped", frames_dropped);
+        v("free_mb", free_mb);
+        v("every", every);
+        v("label", label);
+        v("state", state);
+    }
+};
+
 } // namespace parkbot::comms::mavlink::msg

@@ -19,7 +19,7 @@ using KnownMessages = std::tuple<
     msg::MissionItemInt, msg::CommandInt, msg::CommandLong, msg::CommandAck,
     msg::RadioStatus, msg::DataTransmissionHandshake, msg::EncapsulatedData, msg::GpsRtcmData, msg::MessageInterval,
     msg::Statustext, msg::ParkbotFrameClassification, msg::ParkbotDetection, msg::ParkbotPickupResult,
-    msg::ParkbotSimTruth, msg::ParkbotPlanDigest, msg::ParkbotGnssStatus>;
+    msg::ParkbotSimTruth, msg::ParkbotPlanDigest, msg::ParkbotGnssStatus, msg::ParkbotCaptureStatus>;
 
 /// Calls f(M{}) for every known message type M.
 template <class F> void forEachMessageType(F&& f)

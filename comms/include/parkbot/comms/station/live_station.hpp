@@ -8,7 +8,9 @@
 //   RobotMonitor::snapshotChanged           -> Readiness::setSnapshot
 //   RunController::fieldUploadedChanged / digestsAgreeChanged -> Readiness
 //   RunController::roundTrip                -> RobotMonitor::noteRoundTrip
+//   ConnectionManager::activeVehicleChanged -> CaptureController::setVehicle (dataset capture)
 
+#include "parkbot/comms/station/capture_controller.hpp"
 #include "parkbot/comms/station/connection_manager.hpp"
 #include "parkbot/comms/station/readiness.hpp"
 #include "parkbot/comms/station/robot_monitor.hpp"
@@ -31,6 +33,7 @@ public:
     RobotMonitor* monitor() { return monitor_.get(); } ///< nullptr while no link is open
     Readiness& readiness() { return readiness_; }
     RunController& run() { return run_; }
+    CaptureController& capture() { return capture_; }
     /// Loads the field to run (RunController::setField) and tells the readiness line.
     bool setField(const Field& field, const planning::PlannerParams& params, QString* error = nullptr);
 
@@ -43,6 +46,7 @@ private:
     std::unique_ptr<RobotMonitor> monitor_;
     Readiness readiness_;
     RunController run_;
+    CaptureController capture_;
 };
 
 } // namespace parkbot::comms::station

@@ -50,6 +50,10 @@ public:
     /// Adds a parameter; throws parkbot::Error for a name over 16 characters or a duplicate.
     void add(Parameter p);
     std::optional<float> value(const std::string& name) const;
+    /// The robot changes one of its own parameters (e.g. a capture that stopped by itself) and
+    /// tells the station with a PARAM_VALUE; false for an unknown name or a value out of range.
+    /// No changed() signal: that is for the station's sets.
+    bool setOwn(const std::string& name, float value);
     int count() const { return static_cast<int>(params_.size()); }
 
 signals:

@@ -1,0 +1,53 @@
+#pragma once
+// The robot's dataset capture on the link (docs/protocol.md "Dataset capture"): the station
+// sets parameters CAP_LABEL (0 off, 1 trash, 2 no-trash) and CAP_EVERY (one camera frame in N
+// saved); the robot answers with PARKBOT_CAPTURE_STATUS at 1 Hz (counts per label, drops, free
+// space) and a STATUSTEXT when capture starts, stops or fails. Without --capture-dir the
+// parameters exist but CAP_LABEL only takes 0, and the status says "not enabled", so the
+// station can tell the operator why. Both mission runners feed it their camera frames.
+
+#include "frame_capture.hpp"
+
+#include "parkbot/autonomy/autonomy.hpp"
+#include "parkbot/comms/vehicle/robot_endpoint.hpp"
+#include "parkbot/field/field.hpp"
+
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace parkbot::onboard {
+
+/// Where the camera's patch is now by the robot's own estimate (the plan's field frame and
+/// WGS84), its heading and fix, robot time t_s and the wall clock's UTC.
+CaptureContext captureContext(double t_s, const autonomy::Autonomy& autonomy, const Field& field);
+
+class CaptureService : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int kDefaultEvery = 4; ///< 5 frames/s at the default 20 frames/s
+
+    /// dir: --capture-dir (empty: not enabled). Throws parkbot::Error when the folder cannot be
+    /// used (frame_capture.hpp).
+    CaptureService(comms::vehicle::RobotEndpoint& endpoint, const QString& dir, QObject* parent = nullptr);
+    ~CaptureService() override;
+
+    /// Counts one camera frame; true when it is to be saved (render it, then save()).
+    bool takesFrame() { return capture_ && capture_->takesFrame(); }
+    void save(const cv::Mat& bgr, const CaptureContext& where);
+    /// Status and errors out (call every control step; the status goes out at its stream rate).
+    void poll(double robotTime_s);
+    FrameCapture* capture() { return capture_.get(); }
+
+private:
+    void onParameter(const QString& name, float value);
+
+    comms::vehicle::RobotEndpoint& endpoint_;
+    std::unique_ptr<FrameCapture> capture_;
+    CaptureLabel lastLabel_ = CaptureLabel::Off; ///< the label of the frames still being written
+    bool offReportDue_ = false; ///< "capture off: counts" once the writer has drained its queue
+};
+
+} // namespace parkbot::onboard

@@ -1,0 +1,137 @@
+#include "parkbot/comms/station/capture_controller.hpp"
+
+#include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/mavlink/messages_parkbot.hpp"
+#include "parkbot/comms/vehicle/param_protocol.hpp"
+#include "parkbot/comms/vehicle/vehicle_session.hpp"
+
+#include <cmath>
+
+namespace parkbot::comms::station {
+
+namespace msg = mavlink::msg;
+
+QString captureLabelName(int label)
+{
+    switch (label) {
+    case 1:
+        return QStringLiteral("trash");
+    case 2:
+        return QStringLiteral("no-trash");
+    default:
+        return QStringLiteral("off");
+    }
+}
+
+CaptureController::CaptureController(QObject* parent) : QObject(parent)
+{
+    stale_.setSingleShot(true);
+    stale_.setInterval(kStale_ms);
+    connect(&stale_, &QTimer::timeout, this, &CaptureController::markStale);
+}
+
+CaptureController::~CaptureController() = default;
+
+void CaptureController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession* vehicle)
+{
+    if (vehicle_)
+        vehicle_->disconnect(this);
+    delete params_;
+    params_ = nullptr;
+    waiting_.reset();
+    const bool wasBusy = inFlight_;
+    inFlight_ = false;
+    link_ = link;
+    vehicle_ = vehicle;
+    if (link && vehicle) {
+        params_ = new vehicle::ParamClient(*link, vehicle->sysid(), vehicle->compid(), this);
+        connect(vehicle, &vehicle::VehicleSession::frameFromVehicle, this, &CaptureController::onFrame);
+        connect(vehicle, &vehicle::VehicleSession::statusText, this, [this](std::uint8_t, const QString& text) {
+            if (text.startsWith(QStringLiteral("capture")))
+                emit robotSaid(text);
+        });
+    }
+    if (wasBusy)
+        emit requestFinished(false, tr("the robot changed before it answered"));
+    markStale();
+}
+
+void CaptureController::setLabel(int label)
+{
+    send({"CAP_LABEL", static_cast<float>(label), vehicle::kParamUint8});
+}
+
+void CaptureController::setEvery(int every)
+{
+    send({"CAP_EVERY", static_cast<float>(every), vehicle::kParamInt32});
+}
+
+void CaptureController::send(Request r)
+{
+    if (!params_) {
+        emit requestFinished(false, tr("no robot to capture with"));
+        return;
+    }
+    waiting_ = std::move(r);
+    if (!inFlight_)
+        next();
+}
+
+void CaptureController::next()
+{
+    if (!waiting_ || !params_)
+        return;
+    const Request r = *waiting_;
+    waiting_.reset();
+    inFlight_ = true;
+    const bool started = params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {
+        inFlight_ = false;
+        const bool isLabel = r.name == "CAP_LABEL";
+        if (result.ok) {
+            emit requestFinished(true, isLabel ? tr("capture label: %1").arg(captureLabelName(int(r.value)))
+                                               : tr("capture: 1 in %1 frames").arg(int(r.value)));
+        } else if (isLabel && !result.values.empty() && status_.state == CaptureStatus::NotEnabled) {
+            emit requestFinished(false, tr("capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)"));
+        } else {
+            emit requestFinished(false, result.error);
+        }
+        next();
+    });
+    if (!started) { // the client is busy with another operation: try again shortly
+        inFlight_ = false;
+        waiting_ = r;
+        QTimer::singleShot(100, this, &CaptureController::next);
+    }
+}
+
+void CaptureController::onFrame(const mavlink::Frame& frame)
+{
+    const auto m = mavlink::decode<msg::ParkbotCaptureStatus>(frame);
+    if (!m)
+        return;
+    CaptureStatus s;
+    s.state = m->state <= msg::ParkbotCaptureStatus::kFailed ? int(m->state) : CaptureStatus::Unknown;
+    s.label = m->label <= 2 ? int(m->label) : 0;
+    s.trash = m->frames_trash;
+    s.noTrash = m->frames_no_trash;
+    s.dropped = m->frames_dropped;
+    s.free_mb = m->free_mb == msg::ParkbotCaptureStatus::kFreeUnknown ? -1 : qint64(m->free_mb);
+    s.every = m->every;
+    stale_.start();
+    const bool changed = s.state != status_.state || s.label != status_.label || s.trash != status_.trash ||
+                         s.noTrash != status_.noTrash || s.dropped != status_.dropped || s.free_mb != status_.free_mb ||
+                         s.every != status_.every;
+    status_ = s;
+    if (changed)
+        emit statusChanged(status_);
+}
+
+void CaptureController::markStale()
+{
+    if (status_.state == CaptureStatus::Unknown)
+        return;
+    status_ = {};
+    emit statusChanged(status_);
+}
+
+} // namespace parkbot::comms::station

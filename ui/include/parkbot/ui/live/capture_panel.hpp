@@ -1,0 +1,54 @@
+#pragma once
+// Dataset capture from the station (docs/station.md "Dataset capture"): the operator picks the
+// label the robot saves its camera frames under (Off / Trash / No trash) while driving it over
+// a labelled area, sees how many frames each label holds in the robot's capture folder, the
+// frames dropped and the space left, and why a robot cannot capture (no --capture-dir, a write
+// error). The frames stay on the robot (never over the radio); `parkbot evaluate` and the
+// dataset tools read its folder afterwards. The buttons show the label the robot reports, not
+// the one last clicked: a capture that stopped by itself reads "Off" with the reason beside it.
+
+#include "parkbot/comms/station/capture_controller.hpp"
+
+#include <QFrame>
+
+class QButtonGroup;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace parkbot::ui::live {
+
+class CapturePanel : public QFrame {
+    Q_OBJECT
+public:
+    explicit CapturePanel(QWidget* parent = nullptr);
+    /// Buttons and the spin box drive capture; its status and outcomes come back here.
+    void attach(comms::station::CaptureController* capture);
+
+    /// "off", "trash", "no-trash".
+    QPushButton* labelButton(const QString& key) const;
+    QSpinBox* everyBox() const { return every_; }
+    QString stateText() const;
+    QString countsText() const;
+    QString outcomeText() const;
+
+public slots:
+    void setStatus(const parkbot::comms::station::CaptureStatus& status);
+    void showOutcome(bool ok, const QString& message);
+
+signals:
+    /// 0 off, 1 trash, 2 no-trash
+    void labelRequested(int label);
+    void everyRequested(int every);
+
+private:
+    QLabel* state_ = nullptr;
+    QLabel* counts_ = nullptr;
+    QLabel* outcome_ = nullptr;
+    QButtonGroup* labels_ = nullptr;
+    QSpinBox* every_ = nullptr;
+    comms::station::CaptureStatus shown_; ///< the robot's last report, shown again after a refusal
+    bool showing_ = false; ///< setStatus is moving the controls: not the operator's request
+};
+
+} // namespace parkbot::ui::live
