@@ -19,6 +19,7 @@
 #include "parkbot/field/field_io.hpp"
 #include "parkbot/comms/vehicle/field_fence.hpp"
 #include "parkbot/comms/vehicle/planner_parameters.hpp"
+#include "parkbot/perception/decision_rule.hpp"
 #include "parkbot/records/mavlink/link_recorder.hpp"
 #include "parkbot/records/plan_record.hpp"
 #include "parkbot/records/trial_recorder.hpp"
@@ -263,7 +264,9 @@ int trialCommand(const QStringList& args)
     if (parser.isSet(capsOnly))
         sim.extraArguments << QStringLiteral("--caps-only");
     QString modelError;
-    const auto expectedModel = applyTrialModel(parser, model, !parser.isSet(link), &sim.extraArguments, &modelError);
+    perception::DecisionParameters rule; // the paper's rule at the model's threshold (a robot on a link: the defaults)
+    const auto expectedModel =
+        applyTrialModel(parser, model, !parser.isSet(link), &sim.extraArguments, &modelError, &rule.frameThreshold);
     if (!modelError.isEmpty())
         return fail(command, modelError, kExitUsage);
     if (parser.isSet(signingAllowUnsigned) && !parser.isSet(signingKey))
@@ -340,8 +343,9 @@ int trialCommand(const QStringList& args)
             if (const passwd* pw = ::getpwuid(::geteuid()))
                 header.operatorName = pw->pw_name;
 #endif
-        { // the paper's rule as the robot's software runs it by default (the robot does not report it)
-            const perception::DecisionParameters d = autonomy::AutonomyConfig{}.decision;
+        { // the rule the simulated robot runs (its model's threshold); a robot on a link reports its
+          // own ("rule ..." STATUSTEXT), which goes into the summary's "rule" at the end
+            const perception::DecisionParameters& d = rule;
             header.thresholdsJson = QJsonDocument(QJsonObject{{QStringLiteral("frame_p"), d.frameThreshold},
                                                               {QStringLiteral("moving_average"), d.triggerAbove},
                                                               {QStringLiteral("window"), d.window}})
@@ -436,6 +440,16 @@ int trialCommand(const QStringList& args)
         result.insert(QStringLiteral("model"), trialModelJson(summary->statusTexts, expectedModel, &modelWarning));
         if (!modelWarning.isEmpty())
             progress(modelWarning);
+        // The rule the robot says it ran (its "rule ..." STATUSTEXT), else the one it was started with.
+        std::optional<perception::DecisionParameters> heardRule;
+        for (const QString& text : summary->statusTexts)
+            if (const auto r = perception::parseRuleStatusText(text.toStdString()))
+                heardRule = r;
+        const perception::DecisionParameters ran = heardRule.value_or(rule);
+        result.insert(QStringLiteral("rule"), QJsonObject{{QStringLiteral("frame_p"), ran.frameThreshold},
+                                                          {QStringLiteral("moving_average"), ran.triggerAbove},
+                                                          {QStringLiteral("window"), ran.window},
+                                                          {QStringLiteral("reported"), heardRule.has_value()}});
         recorder.endTrial(trialEnd(*summary, QJsonDocument(result).toJson(QJsonDocument::Compact).toStdString()));
         if (parser.isSet(json))
             printJson(result);

@@ -17,7 +17,8 @@ QCommandLineOption trialModelOption()
 }
 
 std::optional<perception::ModelIdentity> applyTrialModel(const QCommandLineParser& parser, const QCommandLineOption& model,
-                                                         bool simulated, QStringList* robotArguments, QString* error)
+                                                         bool simulated, QStringList* robotArguments, QString* error,
+                                                         double* frameThreshold)
 {
     QString spec = parser.isSet(model) ? parser.value(model) : QStringLiteral("default");
     if (!simulated) {
@@ -29,9 +30,10 @@ std::optional<perception::ModelIdentity> applyTrialModel(const QCommandLineParse
         spec = QFileInfo(spec).absoluteFilePath(); // the robot runs in a directory of its own choosing
     try {
         // Loaded here once: a model the robot would refuse fails the trial before anything starts.
-        const perception::ModelIdentity identity = perception::makeClassifier(spec.toStdString()).identity;
+        const perception::LoadedClassifier loaded = perception::makeClassifier(spec.toStdString());
         *robotArguments << QStringLiteral("--model") << spec;
-        return identity;
+        *frameThreshold = loaded.frameThreshold;
+        return loaded.identity;
     } catch (const Error& e) {
         *error = QStringLiteral("--model: ") + QString::fromUtf8(e.what());
         return std::nullopt;

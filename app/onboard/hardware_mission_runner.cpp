@@ -41,7 +41,7 @@ HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, cons
     , capture_(endpoint_, options_.captureDir)
 {
     clock_.start();
-    telemetry_.setModelReport(classifier_.statusText());
+    telemetry_.setModelReports(classifier_.reports());
     buildAutonomy();
     // A new fence or planner parameters from the station only while idle: nothing of a mission
     // is lost by starting afresh, and the estimator finds its pose again from the next fixes.
@@ -90,6 +90,10 @@ HardwareMissionRunner::HardwareMissionRunner(const OnboardOptions& options, cons
 void HardwareMissionRunner::buildAutonomy()
 {
     autonomy::AutonomyConfig config;
+    // The model runs at the operating point it was calibrated and measured at (its card's
+    // threshold); the paper's 0.5 was applied to every model before (regression: the shipped
+    // model's 2 of 48 shadowed-grass false alarms were 5 of 48 at 0.5).
+    config.decision = classifier_.decision();
     config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
     // --camera-rate states the real camera's frame rate: the mission speed follows it.
     config.follower = autonomy::defaultMissionFollower(options_.cameraRate_hz > 0 ? options_.cameraRate_hz
@@ -152,7 +156,8 @@ void HardwareMissionRunner::start()
                                     .arg(QString::fromStdString(field_.name()))
                                     .arg(planning_.plan().waypoints_local.size())
                                     .arg(QString::fromStdString(planning_.plan().report.digest)));
-    endpoint_.statusText(kInfo, classifier_.statusText());
+    for (const QString& text : classifier_.reports())
+        endpoint_.statusText(kInfo, text);
 }
 
 void HardwareMissionRunner::onFix(const gnss::GnssFix& fix)

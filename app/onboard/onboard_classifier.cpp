@@ -18,6 +18,7 @@ OnboardClassifier::OnboardClassifier(const QString& spec)
     perception::LoadedClassifier loaded = perception::makeClassifier(spec.toStdString());
     identity_ = loaded.identity;
     path_ = loaded.path;
+    frameThreshold_ = loaded.frameThreshold;
     if (path_.empty())
         return;
     card_ = static_cast<const perception::OnnxClassifier&>(*loaded.classifier).card();
@@ -28,6 +29,13 @@ OnboardClassifier::OnboardClassifier(const QString& spec)
     // The robot's computer gives the network one core; the control loop has the rest
     // (benchmarks/classifier_latency_bench measures both).
     cv::setNumThreads(1);
+}
+
+perception::DecisionParameters OnboardClassifier::decision() const
+{
+    perception::DecisionParameters d;
+    d.frameThreshold = frameThreshold_;
+    return d;
 }
 
 std::unique_ptr<perception::Classifier> OnboardClassifier::make() const

@@ -76,7 +76,7 @@ SimMissionRunner::SimMissionRunner(const OnboardOptions& options, const Field& f
     , capture_(endpoint_, options_.captureDir)
 {
     placeRobotAtPlanStart();
-    telemetry_.setModelReport(classifier_.statusText());
+    telemetry_.setModelReports(classifier_.reports());
     buildAutonomy();
     planning_.setChangeAllowed([this] { return autonomy_->mission().state() == mission::MissionState::Idle; });
     connect(&planning_, &OnboardPlanning::planChanged, this, &SimMissionRunner::adoptPlan);
@@ -140,6 +140,10 @@ void SimMissionRunner::placeRobot(Point2 world_m, double yaw_rad)
 void SimMissionRunner::buildAutonomy()
 {
     autonomy::AutonomyConfig config;
+    // The model runs at the operating point it was calibrated and measured at (its card's
+    // threshold); the paper's 0.5 was applied to every model before (regression: the shipped
+    // model's 2 of 48 shadowed-grass false alarms were 5 of 48 at 0.5).
+    config.decision = classifier_.decision();
     config.localizer = options_.paperLocalizer ? autonomy::Localizer::PaperTwoFix : autonomy::Localizer::Ekf;
     // The mission speed follows the camera's frame rate (the rule's 10 frames in view).
     config.follower = autonomy::defaultMissionFollower(options_.cameraRate_hz > 0 ? options_.cameraRate_hz
@@ -222,7 +226,8 @@ void SimMissionRunner::start()
                                 .arg(QString::fromStdString(worldField_.name()))
                                 .arg(planning_.plan().waypoints_local.size())
                                 .arg(QString::fromStdString(planning_.plan().report.digest)));
-    endpoint_.statusText(6, classifier_.statusText());
+    for (const QString& text : classifier_.reports())
+        endpoint_.statusText(6, text);
 }
 
 void SimMissionRunner::tick()
@@ -279,6 +284,12 @@ void SimMissionRunner::tick()
     const auto state = autonomy_->mission().state();
     if (ended_ && doneAt_s_ < 0) {
         doneAt_s_ = wall_s;
+        if (debug_) // the items the scoring counts as missed, for looking at them one by one
+            for (const sim::WorldItem& item : rig_->world().items())
+                if (sim::isTrash(item.kind) && rig_->drivenOverIds().count(item.id) && !rig_->detectedIds().count(item.id))
+                    qWarning("missed item %d %s at %.3f %.3f (world frame) yaw %.2f size %.3f x %.3f m", item.id,
+                             sim::itemKindName(item.kind).c_str(), item.position_m.x, item.position_m.y, item.yaw_rad,
+                             item.length_m, item.width_m);
         reportTruth();
         truthReports_ = 1;
     }

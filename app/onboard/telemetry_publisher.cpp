@@ -153,8 +153,9 @@ void TelemetryPublisher::publish(const autonomy::MissionChange& e)
     else if (t.from != t.to)
         endpoint_.statusText(t.to == MissionState::Holding || t.to == MissionState::EStopped ? 2 : 6,
                              QString::fromStdString(mission::missionStateName(t.to) + ": " + t.reason));
-    if (t.accepted && t.to == MissionState::Armed && t.from != MissionState::Armed && !modelReport_.isEmpty())
-        endpoint_.statusText(6, modelReport_); // MAV_SEVERITY_INFO
+    if (t.accepted && t.to == MissionState::Armed && t.from != MissionState::Armed)
+        for (const QString& text : modelReports_)
+            endpoint_.statusText(6, text); // MAV_SEVERITY_INFO
 }
 
 void TelemetryPublisher::publish(const autonomy::FrameVerdict& e)
@@ -165,6 +166,10 @@ void TelemetryPublisher::publish(const autonomy::FrameVerdict& e)
     m.p_trash = static_cast<float>(e.pTrash);
     m.moving_average = static_cast<float>(e.movingAverage);
     m.decision = e.isTrash ? 1 : 0;
+    // Regression: the patch's position was left at 0, 0, so every recorded verdict sat off Africa.
+    const GeoPoint g = toGeo(e.patch_m);
+    m.lat = degE7(g.lat_deg);
+    m.lon = degE7(g.lon_deg);
     endpoint_.send(m);
 }
 

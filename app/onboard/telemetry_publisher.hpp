@@ -8,6 +8,8 @@
 #include "parkbot/comms/vehicle/robot_endpoint.hpp"
 #include "parkbot/field/field.hpp"
 
+#include <QStringList>
+
 #include <optional>
 
 namespace parkbot::onboard {
@@ -30,9 +32,9 @@ public:
     void setReceiverStatus(std::optional<int> satellites, std::optional<double> correctionAge_s, std::uint8_t source);
     /// The heartbeat's mode and state follow the mission.
     void updateHeartbeat(const autonomy::AutonomyStatus& status);
-    /// The STATUSTEXT naming the classifier (OnboardClassifier::statusText), sent again at every
-    /// arming: by then the station listens, and each trial's record gets it (docs/protocol.md).
-    void setModelReport(const QString& text) { modelReport_ = text; }
+    /// The STATUSTEXTs naming the classifier and its rule (OnboardClassifier::reports), sent again
+    /// at every arming: by then the station listens, and each trial's record gets them (docs/protocol.md).
+    void setModelReports(const QStringList& texts) { modelReports_ = texts; }
 
 private:
     void publish(const autonomy::MissionChange& e);
@@ -50,7 +52,7 @@ private:
     std::optional<double> correctionAge_s_;
     std::uint8_t correctionSource_ = 0;
     std::uint16_t nextThumbnailId_ = 1;
-    QString modelReport_;
+    QStringList modelReports_;
 };
 
 } // namespace parkbot::onboard

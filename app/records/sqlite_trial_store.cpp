@@ -314,6 +314,15 @@ void SqliteTrialStore::setNote(TrialId id, const std::string& text)
         throw Error("records database " + db_->path() + ": no trial " + std::to_string(id));
 }
 
+void SqliteTrialStore::setThresholds(TrialId id, const std::string& json)
+{
+    requireWritable("record thresholds");
+    sql::Statement s(db_->handle(), "UPDATE trials SET thresholds_json = ?2 WHERE id = ?1");
+    s.bind(1, id).bind(2, json).run();
+    if (sqlite3_changes(db_->handle()) != 1)
+        throw Error("records database " + db_->path() + ": no trial " + std::to_string(id));
+}
+
 void SqliteTrialStore::setOperatorTruth(TrialId id, const GroundTruthRow& truth, const std::vector<GroundTruthItemRow>& items)
 {
     requireWritable("enter ground truth");

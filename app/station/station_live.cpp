@@ -109,6 +109,8 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
                                                          [this](records::TrialHeader& h) {
         h.robotName = live_->connection().url().toStdString();
         h.modelVersion = robotModel_.toStdString(); // empty: the robot has not named its model
+        if (robotRule_) // else the software's defaults, as recordTrialsIn fills them in
+            h.thresholdsJson = ui::live::thresholdsJson(*robotRule_).toStdString();
         if (auto* v = live_->connection().activeVehicle())
             h.robotSysid = v->sysid();
         if (recorder_->writer() && field_)
@@ -321,6 +323,15 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
     connect(m, &comms::station::RobotMonitor::statusText, this, [this](int, const QString& text) {
         if (const auto model = perception::parseModelStatusText(text.toStdString()))
             robotModel_ = QString::fromStdString(model->describe());
+        if (const auto rule = perception::parseRuleStatusText(text.toStdString())) {
+            robotRule_ = rule;
+            // The trial opened at the upload, before the robot named its rule at arming.
+            const qint64 trial = live_->run().currentTrial();
+            if (trial && recorder_->writer()) {
+                const std::string json = ui::live::thresholdsJson(*rule).toStdString();
+                recorder_->writer()->withStore([&](records::TrialStore& st) { st.setThresholds(trial, json); });
+            }
+        }
     });
     connect(m, &comms::station::RobotMonitor::linkLost, this, [this] {
         coverage_->breakSweep();

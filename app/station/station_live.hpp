@@ -7,6 +7,8 @@
 
 #include "parkbot/field/field.hpp"
 
+#include "parkbot/perception/decision_rule.hpp"
+
 #include <QObject>
 #include <QHash>
 #include <QList>
@@ -119,6 +121,7 @@ private:
     double lastPoseTime_s_ = -1;
     QHash<int, double> detectionTime_s_;
     QString robotModel_; ///< the model the active robot reported (STATUSTEXT), "" none
+    std::optional<perception::DecisionParameters> robotRule_; ///< the rule it reported ("rule ..." STATUSTEXT)
 };
 
 } // namespace parkbot::station

@@ -194,6 +194,7 @@ void Autonomy::addFrame(double t_s, const cv::Mat& frameBgr)
     v.pTrash = classifier_->trashProbability(frameBgr);
     const localization::PoseEstimate pose = estimator_->estimate();
     const Point2 patch = patchCentre(pose);
+    v.patch_m = patch;
     const std::optional<Point2> item = locatedItem(pose);
     if (phase_ == PickupPhase::LookAgain) {
         v.isTrash = v.pTrash >= rule_.parameters().frameThreshold;

@@ -57,6 +57,7 @@ LoadedClassifier makeClassifier(const std::string& spec)
     out.path = spec == "default" ? defaultModelPath() : spec;
     auto onnx = std::make_unique<OnnxClassifier>(out.path);
     out.identity = onnx->identity();
+    out.frameThreshold = onnx->card().threshold;
     out.classifier = std::move(onnx);
     return out;
 }

@@ -1,5 +1,7 @@
 #include "parkbot/perception/decision_rule.hpp"
 
+#include <cstdio>
+
 #include "parkbot/core/error.hpp"
 
 #include <string>
@@ -43,6 +45,25 @@ void TrashDecisionRule::reset()
 {
     window_.clear();
     trashInWindow_ = 0;
+}
+
+std::string ruleStatusText(const DecisionParameters& p)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "rule p>=%.3f avg>%.2f of %d", p.frameThreshold, p.triggerAbove, p.window);
+    return text;
+}
+
+std::optional<DecisionParameters> parseRuleStatusText(const std::string& text)
+{
+    DecisionParameters p;
+    int used = 0;
+    if (std::sscanf(text.c_str(), "rule p>=%lf avg>%lf of %d%n", &p.frameThreshold, &p.triggerAbove, &p.window, &used) != 3 ||
+        used != static_cast<int>(text.size()))
+        return std::nullopt;
+    if (!(p.frameThreshold > 0 && p.frameThreshold <= 1) || !(p.triggerAbove >= 0 && p.triggerAbove < 1) || p.window < 1)
+        return std::nullopt;
+    return p;
 }
 
 } // namespace parkbot::perception

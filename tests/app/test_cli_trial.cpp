@@ -19,6 +19,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 #include <sqlite3.h>
 
 #include <csignal>
@@ -122,6 +124,18 @@ void TestCliTrial::wholeTrialThroughTheCommand()
     QCOMPARE(o.value(QLatin1String("model")).toObject().value(QLatin1String("name")).toString(), QStringLiteral("parkbot-default"));
     QVERIFY(o.value(QLatin1String("model")).toObject().value(QLatin1String("hash")).toString().startsWith(QLatin1String("sha256:")));
     QVERIFY(o.value(QLatin1String("model")).toObject().value(QLatin1String("reported")).toBool());
+    // And the rule it ran, as the robot reported it: the paper's rule at the model card's threshold
+    // (regression: the robot ran every model at 0.5, not at the threshold its figures were measured at).
+    QFile cardFile(test::sourceFile(QStringLiteral("resources/models/parkbot-default.card.json")));
+    QVERIFY(cardFile.open(QIODevice::ReadOnly));
+    const double cardThreshold = QJsonDocument::fromJson(cardFile.readAll()).object().value(QLatin1String("threshold")).toDouble();
+    QVERIFY(cardThreshold > 0.5);
+    const QJsonObject rule = o.value(QLatin1String("rule")).toObject();
+    QVERIFY(rule.value(QLatin1String("reported")).toBool());
+    QVERIFY2(std::abs(rule.value(QLatin1String("frame_p")).toDouble() - cardThreshold) < 1e-3,
+             QJsonDocument(rule).toJson(QJsonDocument::Compact).constData());
+    QCOMPARE(rule.value(QLatin1String("moving_average")).toDouble(), 0.9);
+    QCOMPARE(rule.value(QLatin1String("window")).toInt(), 10);
     // The stages nest and come from the robot's truth: 10 items, ratios in [0, 1].
     QCOMPARE(o.value(QLatin1String("items")).toInt(), 10);
     const int driven = o.value(QLatin1String("driven_over")).toInt(), detected = o.value(QLatin1String("detected")).toInt();

@@ -33,6 +33,7 @@ quint16 freeUdpPort() { return comms::link::UdpTransport::freeLoopbackPort(); }
 
 struct Seen {
     int globalPositions = 0, gpsRaw = 0, verdicts = 0, detections = 0, pickups = 0, truths = 0;
+    int verdictsInField = 0; ///< verdicts whose patch position lies within the field's bounding box
     std::optional<msg::ParkbotPlanDigest> digest;
     std::optional<msg::ParkbotSimTruth> truth;
     QStringList texts;
@@ -62,8 +63,12 @@ void TestOnboardSim::wholeMissionOverMavlink()
                 ++seen.globalPositions;
             else if (mavlink::decode<msg::GpsRawInt>(f))
                 ++seen.gpsRaw;
-            else if (mavlink::decode<msg::ParkbotFrameClassification>(f))
+            else if (auto c = mavlink::decode<msg::ParkbotFrameClassification>(f)) {
                 ++seen.verdicts;
+                // The paper field spans about 37.36878-37.36887 N, 122.03630-122.03620 W.
+                const double lat = c->lat * 1e-7, lon = c->lon * 1e-7;
+                seen.verdictsInField += lat > 37.3687 && lat < 37.3690 && lon > -122.0365 && lon < -122.0360;
+            }
             else if (mavlink::decode<msg::ParkbotDetection>(f))
                 ++seen.detections;
             else if (mavlink::decode<msg::ParkbotPickupResult>(f))
@@ -138,6 +143,8 @@ void TestOnboardSim::wholeMissionOverMavlink()
     QVERIFY(seen.truth->items_driven_over >= 5);
     QVERIFY(seen.globalPositions > 10);
     QVERIFY(seen.verdicts > 1000);
+    // regression: every verdict carries its patch's position (it was 0, 0)
+    QCOMPARE(seen.verdictsInField, seen.verdicts);
     // Every detection ends in a pickup report; a bounded retry (the item still in view) adds one
     // report per extra attempt.
     QVERIFY2(seen.pickups >= seen.detections && seen.pickups <= 3 * seen.detections,

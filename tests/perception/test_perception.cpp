@@ -104,6 +104,7 @@ private slots:
     void ruleNeedsTenOfTenFrames();
     void ruleCoolsDownAfterATrigger();
     void ruleRefusesBadParameters();
+    void ruleStatusTextRoundTrips();
     void frameOfTheWrongSizeIsRefused();
     void colourClassifierSeesRenderedLitter();
     void regressionWhiteLitterInShadeIsTrash();
@@ -133,6 +134,23 @@ void TestPerception::ruleCoolsDownAfterATrigger()
     for (int i = 0; i < 100; ++i) // 10 s of trash at 10 frames/s
         triggers += rule.addFrame(i * 0.1, 0.99).trigger;
     QCOMPARE(triggers, 4); // at 0.9 s, then every 3 s after it
+}
+
+void TestPerception::ruleStatusTextRoundTrips()
+{
+    DecisionParameters p;
+    p.frameThreshold = 0.62;
+    const std::string text = ruleStatusText(p);
+    QCOMPARE(text, std::string("rule p>=0.620 avg>0.90 of 10"));
+    QVERIFY(text.size() <= 50); // one STATUSTEXT
+    const auto back = parseRuleStatusText(text);
+    QVERIFY(back.has_value());
+    QCOMPARE(back->frameThreshold, 0.62);
+    QCOMPARE(back->triggerAbove, 0.9);
+    QCOMPARE(back->window, 10);
+    for (const char* other : {"model parkbot-default sha256:0123456789abcdef", "rule p>=0.620 avg>0.90 of 10 extra",
+                              "rule p>=1.5 avg>0.90 of 10", "rule p>=0.5 avg>0.90 of 0", ""})
+        QVERIFY2(!parseRuleStatusText(other), other);
 }
 
 void TestPerception::ruleRefusesBadParameters()

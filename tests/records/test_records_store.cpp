@@ -356,11 +356,15 @@ void TestRecordsStore::listFiltersAndDelete()
     const std::int64_t v2 = store.fieldVersionFor("north", "{\"a\":2}", 11);
     QVERIFY(v2 != v1);
     QCOMPARE(store.trial(a)->notes, std::string("windy"));
+    // The rule the robot reported after the row was written replaces the defaults.
+    store.setThresholds(a, R"({"frame_p":0.62,"moving_average":0.9,"window":10})");
+    QCOMPARE(store.trial(a)->thresholdsJson, std::string(R"({"frame_p":0.62,"moving_average":0.9,"window":10})"));
     store.deleteTrial(a);
     QVERIFY(!store.trial(a));
     QCOMPARE(store.counts(a).poses, std::int64_t(0));
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.deleteTrial(a));
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.setNote(a, "x"));
+    QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.setThresholds(a, "{}"));
 }
 
 void TestRecordsStore::readerMidQueryDoesNotBlockTheWriter()

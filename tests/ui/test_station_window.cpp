@@ -250,6 +250,11 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QVERIFY(counts.poses > 10);
     QVERIFY(counts.classifications > 100);
     QVERIFY(counts.frames > 100);
+    // The rule the robot reported is the one recorded: the shipped model's card threshold, not 0.5.
+    const auto row = store.trial(trials.front().id);
+    QVERIFY(row.has_value());
+    const QJsonObject thresholds = QJsonDocument::fromJson(QByteArray::fromStdString(row->thresholdsJson)).object();
+    QVERIFY2(thresholds.value(QStringLiteral("frame_p")).toDouble() > 0.5, row->thresholdsJson.c_str());
 }
 
 QTEST_MAIN(TestStationWindow)

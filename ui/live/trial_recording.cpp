@@ -35,11 +35,8 @@ QString operatorUserName()
     return {};
 }
 
-QString defaultThresholdsJson()
+QString thresholdsJson(const perception::DecisionParameters& d)
 {
-    // The paper's rule as the robot runs it by default (perception::DecisionParameters): the
-    // robot does not report its thresholds, so these are the ones its software is built with.
-    const perception::DecisionParameters d;
     return QString::fromUtf8(QJsonDocument(QJsonObject{{QStringLiteral("frame_p"), d.frameThreshold},
                                                        {QStringLiteral("moving_average"), d.triggerAbove},
                                                        {QStringLiteral("window"), d.window}})
@@ -61,7 +58,7 @@ comms::station::TrialRecordHooks recordTrialsIn(records::TrialRecorder& recorder
         h.fieldGeoJson = geojson.toStdString();
         h.softwareVersion = version;
         h.operatorName = operatorUserName().toStdString();
-        h.thresholdsJson = defaultThresholdsJson().toStdString();
+        h.thresholdsJson = thresholdsJson().toStdString();
         if (describe)
             describe(h);
         if (plans && plans->stationPlan() && plans->plannedField() && recorder.writer())

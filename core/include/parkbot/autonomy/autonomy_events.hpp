@@ -19,6 +19,7 @@ struct FrameVerdict {
     double pTrash = 0.0;
     bool isTrash = false;
     double movingAverage = 0.0;
+    Point2 patch_m;              ///< the camera patch's centre by the pose estimate, local ENU
 };
 
 struct Detection {

@@ -19,6 +19,9 @@ struct LoadedClassifier {
     std::unique_ptr<Classifier> classifier;
     ModelIdentity identity;
     std::string path; ///< the ONNX file, empty for colour
+    /// p(trash) at which a frame counts as trash: a model's card threshold (calibrated on val, the
+    /// operating point `parkbot evaluate` reports), the paper's 0.5 for the colour classifier.
+    double frameThreshold = 0.5;
 };
 
 /// Builds the classifier spec names. Throws parkbot::Error (one line) when the model cannot be

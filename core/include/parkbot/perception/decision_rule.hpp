@@ -7,6 +7,8 @@
 #include "parkbot/core_export.hpp"
 
 #include <deque>
+#include <optional>
+#include <string>
 
 namespace parkbot::perception {
 
@@ -22,6 +24,12 @@ struct FrameDecision {
     double movingAverage = 0.0; ///< share of trash frames among the last `window`
     bool trigger = false;       ///< start a pickup now
 };
+
+/// "rule p>=0.620 avg>0.90 of 10": the STATUSTEXT in which the robot names the rule it runs
+/// (docs/protocol.md "Model report"), so the station records the thresholds the robot used.
+PARKBOT_CORE_EXPORT std::string ruleStatusText(const DecisionParameters& p);
+/// The parameters of such a text (cooldown the default); nothing for any other text.
+PARKBOT_CORE_EXPORT std::optional<DecisionParameters> parseRuleStatusText(const std::string& text);
 
 class PARKBOT_CORE_EXPORT TrashDecisionRule {
 public:

@@ -40,6 +40,7 @@ public:
     void endTrial(TrialId id, const TrialEnd& end) override;
     std::vector<TrialId> recoverInterrupted() override;
     void setNote(TrialId id, const std::string& text) override;
+    void setThresholds(TrialId id, const std::string& json) override;
     std::int64_t fieldVersionFor(const std::string& name, const std::string& geojson, double area_m2) override;
     std::int64_t planFor(const PlanRecord& plan) override; // plan_records.cpp
     void setOperatorTruth(TrialId id, const GroundTruthRow& truth, const std::vector<GroundTruthItemRow>& items) override;

@@ -38,6 +38,10 @@ public:
     /// end time its last row's; returns their ids. Runs when a writing store opens.
     virtual std::vector<TrialId> recoverInterrupted() = 0;
     virtual void setNote(TrialId id, const std::string& text) = 0;
+    /// The decision thresholds the robot ran the trial with (JSON), when it reports them after
+    /// the trial's row was written (the station opens a trial at the upload, the robot names its
+    /// rule at arming).
+    virtual void setThresholds(TrialId id, const std::string& json) = 0;
     /// The field library's version of this field (field_versions.id): its latest version when
     /// that has the same GeoJSON, else a new version saved now.
     virtual std::int64_t fieldVersionFor(const std::string& name, const std::string& geojson, double area_m2) = 0;

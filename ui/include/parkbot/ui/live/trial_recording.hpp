@@ -4,6 +4,7 @@
 // recorder `parkbot trial` uses, so the station's trial row and its streams are one trial).
 
 #include "parkbot/comms/station/run_controller.hpp"
+#include "parkbot/perception/decision_rule.hpp"
 
 #include <functional>
 
@@ -16,9 +17,10 @@ namespace parkbot::ui::live {
 
 /// The operator recorded with a trial: the login name the station runs under (empty: unknown).
 QString operatorUserName();
-/// The decision thresholds recorded with a trial: {"frame_p","moving_average","window"} of the
-/// paper's rule as the robot's software runs it by default.
-QString defaultThresholdsJson();
+/// The decision thresholds recorded with a trial: {"frame_p","moving_average","window"}. recordTrialsIn
+/// fills in the rule's defaults (the paper's 0.5); the station replaces them with the rule the robot
+/// reported ("rule p>=0.620 avg>0.90 of 10" STATUSTEXT: a learned model runs at its card's threshold).
+QString thresholdsJson(const perception::DecisionParameters& d = {});
 
 /// recorder must be open and outlive the hooks. describe, when set, adds what the caller knows
 /// to the trial's header (robot, field version) before the row is written. begin throws
