@@ -21,6 +21,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <QTabBar>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -250,7 +251,16 @@ bool MainWindow::restoreLayout()
         setGeometry(screen()->availableGeometry());
     restoreState(settings.value(QLatin1String(kSettingsState)).toByteArray(), kStateVersion);
     layerList_->setHiddenLayerIds(settings.value(QLatin1String(kSettingsHiddenLayers)).toStringList());
+    keepDockTabTitlesWhole();
     return hadGeometry;
+}
+
+void MainWindow::keepDockTabTitlesWhole()
+{
+    for (QTabBar* bar : findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        bar->setElideMode(Qt::ElideNone);
+        bar->setUsesScrollButtons(true);
+    }
 }
 
 void MainWindow::saveLayout()

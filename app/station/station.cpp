@@ -349,6 +349,7 @@ void Station::arrangeDocks()
     window_->resizeDocks({problems, planning}, {300, 470}, Qt::Horizontal);
     window_->resizeDocks({dock("dockMessages")}, {130}, Qt::Vertical);
     window_->resizeDocks({planning, commands}, {640, 220}, Qt::Vertical);
+    window_->keepDockTabTitlesWhole();
 }
 
 bool Station::start(QString* error)

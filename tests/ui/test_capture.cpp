@@ -55,7 +55,7 @@ struct Rig {
         sim.extraArguments = robotArguments;
         robot = std::make_unique<OnboardProcess>(sim);
         robot->start(port);
-        panel.resize(420, 360);
+        panel.resize(420, 240);
         panel.show();
     }
     ~Rig() { robot->stop(); }
@@ -108,6 +108,9 @@ private slots:
         panel.everyBox()->setValue(2);
         QTRY_COMPARE_WITH_TIMEOUT(rig.station.capture().status().every, 2, 5000);
         QTRY_VERIFY_WITH_TIMEOUT(rig.station.capture().status().noTrash >= 10, 10000);
+        // scripts/screenshot: the panel mid-capture for docs/images (under a real X server).
+        if (const QString shots = qEnvironmentVariable("PARKBOT_SCREENSHOT_DIR"); !shots.isEmpty())
+            QVERIFY(panel.grab().save(shots + QStringLiteral("/station-capture.png")));
         QTest::mouseClick(panel.labelButton(QStringLiteral("off")), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(panel.stateText().startsWith(QStringLiteral("Ready")), 5000);
         QVERIFY(panel.labelButton(QStringLiteral("off"))->isChecked());

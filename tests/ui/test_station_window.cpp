@@ -30,6 +30,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTabBar>
 #include <QTest>
 #include <QTranslator>
 
@@ -112,6 +113,18 @@ void TestStationWindow::fieldFromCommandLineIsPlannedLikeTheCli()
     // The field fills the view (fit on open).
     const QRectF fieldRect = s.editor()->fieldSceneRect();
     QVERIFY(map->mapToScene(map->viewport()->rect()).boundingRect().contains(fieldRect));
+
+    // Regression: six tabbed docks on the right were elided to "S..." and "Pla...": every dock
+    // tab shows its whole title (the bar scrolls instead), the Dataset capture tab among them.
+    QStringList titles;
+    for (QTabBar* bar : s.window()->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        QCOMPARE(bar->elideMode(), Qt::ElideNone);
+        QVERIFY(bar->usesScrollButtons());
+        for (int i = 0; i < bar->count(); ++i)
+            titles << bar->tabText(i);
+    }
+    for (const QString& t : {QStringLiteral("Status"), QStringLiteral("Planning"), QStringLiteral("Dataset capture")})
+        QVERIFY2(titles.contains(t), qPrintable(titles.join(QLatin1String(", "))));
 }
 
 void TestStationWindow::droppedFieldOpens()

@@ -53,6 +53,9 @@ public:
     /// Without saved geometry (first start) the window takes the whole screen; returns
     /// whether there was a saved one.
     bool restoreLayout();
+    /// Tabbed docks show their whole titles and scroll when they do not fit (Qt elides them to
+    /// "S..." otherwise, which no one can read at a glance). Called after every arrangement.
+    void keepDockTabTitlesWhole();
 
 signals:
     /// The operator asked to open a field file (File > Open, recent files, drag and drop).
