@@ -83,8 +83,8 @@ void CaptureController::next()
         return;
     const Request r = *waiting_;
     waiting_.reset();
-    inFlight_ = true;
-    const bool started = params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {
+    inFlight_ = true; // this client is ours alone, and one request at a time: set() is never refused as busy
+    params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {
         inFlight_ = false;
         const bool isLabel = r.name == "CAP_LABEL";
         if (result.ok) {
@@ -97,11 +97,6 @@ void CaptureController::next()
         }
         next();
     });
-    if (!started) { // the client is busy with another operation: try again shortly
-        inFlight_ = false;
-        waiting_ = r;
-        QTimer::singleShot(100, this, &CaptureController::next);
-    }
 }
 
 void CaptureController::onFrame(const mavlink::Frame& frame)
