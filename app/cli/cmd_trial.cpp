@@ -21,6 +21,7 @@
 #include "parkbot/comms/vehicle/planner_parameters.hpp"
 #include "parkbot/perception/decision_rule.hpp"
 #include "parkbot/records/mavlink/link_recorder.hpp"
+#include "parkbot/records/trial_thresholds.hpp"
 #include "parkbot/records/plan_record.hpp"
 #include "parkbot/records/trial_recorder.hpp"
 #include "parkbot/records/utc_time.hpp"
@@ -345,12 +346,7 @@ int trialCommand(const QStringList& args)
 #endif
         { // the rule the simulated robot runs (its model's threshold); a robot on a link reports its
           // own ("rule ..." STATUSTEXT), which goes into the summary's "rule" at the end
-            const perception::DecisionParameters& d = rule;
-            header.thresholdsJson = QJsonDocument(QJsonObject{{QStringLiteral("frame_p"), d.frameThreshold},
-                                                              {QStringLiteral("moving_average"), d.triggerAbove},
-                                                              {QStringLiteral("window"), d.window}})
-                                        .toJson(QJsonDocument::Compact)
-                                        .toStdString();
+            header.thresholdsJson = QJsonDocument(records::thresholdsObject(rule)).toJson(QJsonDocument::Compact).toStdString();
         }
         if (recorder.writer())
             recorder.writer()->withStore([&](records::TrialStore& s) {
@@ -445,11 +441,9 @@ int trialCommand(const QStringList& args)
         for (const QString& text : summary->statusTexts)
             if (const auto r = perception::parseRuleStatusText(text.toStdString()))
                 heardRule = r;
-        const perception::DecisionParameters ran = heardRule.value_or(rule);
-        result.insert(QStringLiteral("rule"), QJsonObject{{QStringLiteral("frame_p"), ran.frameThreshold},
-                                                          {QStringLiteral("moving_average"), ran.triggerAbove},
-                                                          {QStringLiteral("window"), ran.window},
-                                                          {QStringLiteral("reported"), heardRule.has_value()}});
+        QJsonObject ranJson = records::thresholdsObject(heardRule.value_or(rule));
+        ranJson.insert(QStringLiteral("reported"), heardRule.has_value());
+        result.insert(QStringLiteral("rule"), ranJson);
         recorder.endTrial(trialEnd(*summary, QJsonDocument(result).toJson(QJsonDocument::Compact).toStdString()));
         if (parser.isSet(json))
             printJson(result);

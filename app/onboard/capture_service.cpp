@@ -19,12 +19,12 @@ constexpr std::uint8_t kWarning = 4;
 constexpr std::uint8_t kInfo = 6;
 } // namespace
 
-CaptureContext captureContext(double t_s, const autonomy::Autonomy& autonomy, const Field& field)
+dataset::CaptureRow captureContext(double t_s, const autonomy::Autonomy& autonomy, const Field& field)
 {
     const autonomy::AutonomyStatus s = autonomy.status();
     const Point2 patch = autonomy.patchCentre(s.pose);
     const GeoPoint g = field.frame().toGeo2(patch);
-    CaptureContext c;
+    dataset::CaptureRow c;
     c.robotTime_s = t_s;
     c.utc_ms = QDateTime::currentMSecsSinceEpoch();
     c.lat_deg = g.lat_deg;
@@ -80,7 +80,7 @@ void CaptureService::onParameter(const QString& name, float value)
     }
 }
 
-void CaptureService::save(const cv::Mat& bgr, const CaptureContext& where)
+void CaptureService::save(const cv::Mat& bgr, const dataset::CaptureRow& where)
 {
     if (capture_)
         capture_->save(bgr, where);

@@ -22,7 +22,7 @@ namespace parkbot::onboard {
 
 /// Where the camera's patch is now by the robot's own estimate (the plan's field frame and
 /// WGS84), its heading and fix, robot time t_s and the wall clock's UTC.
-CaptureContext captureContext(double t_s, const autonomy::Autonomy& autonomy, const Field& field);
+dataset::CaptureRow captureContext(double t_s, const autonomy::Autonomy& autonomy, const Field& field);
 
 class CaptureService : public QObject {
     Q_OBJECT
@@ -36,10 +36,9 @@ public:
 
     /// Counts one camera frame; true when it is to be saved (render it, then save()).
     bool takesFrame() { return capture_ && capture_->takesFrame(); }
-    void save(const cv::Mat& bgr, const CaptureContext& where);
+    void save(const cv::Mat& bgr, const dataset::CaptureRow& where);
     /// Status and errors out (call every control step; the status goes out at its stream rate).
     void poll(double robotTime_s);
-    FrameCapture* capture() { return capture_.get(); }
 
 private:
     void onParameter(const QString& name, float value);

@@ -141,7 +141,7 @@ bool FrameCapture::takesFrame()
     return framesSeen_++ % static_cast<std::uint64_t>(every_) == 0;
 }
 
-void FrameCapture::save(const cv::Mat& bgr, const CaptureContext& where)
+void FrameCapture::save(const cv::Mat& bgr, const dataset::CaptureRow& where)
 {
     std::lock_guard lock(mutex_);
     if (label_ == CaptureLabel::Off || failed_)
@@ -247,17 +247,9 @@ void FrameCapture::write(const Job& job)
     // How the frame was lit: its mean luma and the share in shade.
     cv::Mat grey;
     cv::cvtColor(job.bgr, grey, cv::COLOR_BGR2GRAY);
-    dataset::CaptureRow row;
+    dataset::CaptureRow row = job.where;
     row.file = relative;
     row.label = label;
-    row.utc_ms = job.where.utc_ms;
-    row.robotTime_s = job.where.robotTime_s;
-    row.lat_deg = job.where.lat_deg;
-    row.lon_deg = job.where.lon_deg;
-    row.east_m = job.where.east_m;
-    row.north_m = job.where.north_m;
-    row.heading_deg = job.where.heading_deg;
-    row.fix = job.where.fix;
     row.lumaMean = cv::mean(grey)[0];
     row.darkShare = grey.empty() ? 0.0 : static_cast<double>(cv::countNonZero(grey < dataset::kCaptureDarkLuma)) / grey.total();
     index_ << dataset::formatCaptureRow(row) << std::flush;

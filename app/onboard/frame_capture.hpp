@@ -10,6 +10,8 @@
 // falling under the floor, stops the capture with a message (takeError) and keeps what was saved.
 // No Qt: the onboard wiring (CaptureService) turns this into parameters and telemetry.
 
+#include "capture_index.hpp"
+
 #include <opencv2/core/mat.hpp>
 
 #include <condition_variable>
@@ -28,16 +30,6 @@ enum class CaptureLabel : std::uint8_t { Off = 0, Trash = 1, NoTrash = 2 };
 
 /// "trash", "no-trash" (the folder names), "off".
 const char* captureLabelName(CaptureLabel label);
-
-/// Where and how a frame was taken.
-struct CaptureContext {
-    double robotTime_s = 0.0;
-    std::int64_t utc_ms = 0;           ///< UNIX time, ms
-    double lat_deg = 0.0, lon_deg = 0.0;
-    double east_m = 0.0, north_m = 0.0; ///< field's local ENU frame
-    double heading_deg = 0.0;           ///< counter-clockwise from east
-    std::string fix;                    ///< none|single|dgps|rtk-float|rtk-fixed
-};
 
 struct CaptureCounts {
     std::uint32_t trash = 0, noTrash = 0; ///< frames in the folder (earlier runs included)
@@ -60,7 +52,6 @@ public:
     FrameCapture(std::filesystem::path dir, Options options);
     ~FrameCapture(); ///< writes what is queued, then joins
 
-    const std::filesystem::path& directory() const { return dir_; }
     /// Off stops saving (queued frames are still written). A label after an error starts afresh.
     void setLabel(CaptureLabel label);
     CaptureLabel label() const;
@@ -69,8 +60,9 @@ public:
     int every() const;
     /// Counts this camera frame; true when it is one to save (then call save with it).
     bool takesFrame();
-    /// Queues a copy of the 300 x 300 BGR frame; a full queue drops it (counted).
-    void save(const cv::Mat& bgr, const CaptureContext& where);
+    /// Queues a copy of the 300 x 300 BGR frame; a full queue drops it (counted). where: its
+    /// index row's time, position, heading and fix (file, label and light are filled in here).
+    void save(const cv::Mat& bgr, const dataset::CaptureRow& where);
     CaptureCounts counts() const;
     /// The error that stopped the capture, once (empty when none since the last call).
     std::string takeError();
@@ -83,7 +75,7 @@ public:
 private:
     struct Job {
         cv::Mat bgr;
-        CaptureContext where;
+        dataset::CaptureRow where;
         CaptureLabel label;
         std::uint64_t sequence;
     };

@@ -26,9 +26,9 @@ namespace {
 
 cv::Mat frame(int grey, int side = 300) { return cv::Mat(side, side, CV_8UC3, cv::Scalar(grey, grey, grey)); }
 
-CaptureContext at(double t_s)
+dataset::CaptureRow at(double t_s)
 {
-    CaptureContext c;
+    dataset::CaptureRow c;
     c.robotTime_s = t_s;
     c.utc_ms = 1797000000000 + static_cast<std::int64_t>(t_s * 1000);
     c.lat_deg = 37.5;

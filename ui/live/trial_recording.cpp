@@ -1,5 +1,7 @@
 #include "parkbot/ui/live/trial_recording.hpp"
 
+#include "parkbot/records/trial_thresholds.hpp"
+
 #include "parkbot/core/error.hpp"
 #include "parkbot/records/plan_record.hpp"
 #include "parkbot/records/record_writer.hpp"
@@ -37,10 +39,7 @@ QString operatorUserName()
 
 QString thresholdsJson(const perception::DecisionParameters& d)
 {
-    return QString::fromUtf8(QJsonDocument(QJsonObject{{QStringLiteral("frame_p"), d.frameThreshold},
-                                                       {QStringLiteral("moving_average"), d.triggerAbove},
-                                                       {QStringLiteral("window"), d.window}})
-                                 .toJson(QJsonDocument::Compact));
+    return QString::fromUtf8(QJsonDocument(records::thresholdsObject(d)).toJson(QJsonDocument::Compact));
 }
 
 comms::station::TrialRecordHooks recordTrialsIn(records::TrialRecorder& recorder, const QString& softwareVersion,
