@@ -302,12 +302,14 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
             // The simulator's items, drawn as the simulated camera draws them: the crop stands for the
             // camera's whole 0.3 m view, so an item takes the share of the crop it takes of a frame
             // (a bottle cap a tenth of the side), whatever the crop's size in the photo.
-            sim::SyntheticItemOptions simOptions;
-            simOptions.patchSize_m = kCameraView_m;
+            sim::SyntheticItemOptions simOptions, edgeOptions;
+            simOptions.patchSize_m = edgeOptions.patchSize_m = kCameraView_m;
+            edgeOptions.acrossEdge = true;
             const cv::Mat grass = photo.bgr(grassPatch.rect_px); // compositeItem draws on its own copy
-            for (int n = 0; n < options.simItemsPerGrassCrop; ++n) {
+            for (int n = 0; n < options.simItemsPerGrassCrop + options.simEdgeItemsPerGrassCrop; ++n) {
+                const bool edge = n >= options.simItemsPerGrassCrop;
                 const sim::ItemKind kind = kSimTrashTurns[simTrashTurn++ % std::size(kSimTrashTurns)];
-                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), simOptions);
+                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), edge ? edgeOptions : simOptions);
                 const cv::Rect box = cv::boundingRect(item.mask);
                 const bool small = std::max(box.width, box.height) < kSmallShare * grass.cols;
                 summary.smallPositives += small ? 1 : 0;
@@ -315,17 +317,18 @@ BuildSummary buildDataset(const std::string& srcText, const std::string& outText
                 writer.write(item.bgr,
                              {set + "/trash/" + photo.stem + "_s" + std::to_string(k++) + ".jpg", "trash", set, photo.name,
                               grassPatch.rect_px, "sim-" + sim::itemKindName(kind),
-                              joinTags({{grassPatch.shadow, "shadow"}, {small, "small"}, {true, "synthetic"}})},
+                              joinTags({{grassPatch.shadow, "shadow"}, {small, "small"}, {true, "synthetic"}, {edge, "edge"}})},
                              summary);
             }
-            for (int n = 0; n < options.distractorsPerGrassCrop; ++n) {
+            for (int n = 0; n < options.distractorsPerGrassCrop + options.edgeDistractorsPerGrassCrop; ++n) {
+                const bool edge = n >= options.distractorsPerGrassCrop;
                 const sim::ItemKind kind = sim::kDistractorKinds[simDistractorTurn++ % std::size(sim::kDistractorKinds)];
-                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), simOptions);
+                const sim::SyntheticItem item = sim::compositeItem(grass, kind, random.next(), edge ? edgeOptions : simOptions);
                 ++summary.syntheticNegatives;
                 writer.write(item.bgr,
                              {set + "/no-trash/" + photo.stem + "_d" + std::to_string(d++) + ".jpg", "no-trash", set,
                               photo.name, grassPatch.rect_px, "sim-" + sim::itemKindName(kind),
-                              joinTags({{grassPatch.shadow, "shadow"}, {true, "synthetic"}, {true, "distractor"}})},
+                              joinTags({{grassPatch.shadow, "shadow"}, {true, "synthetic"}, {true, "distractor"}, {edge, "edge"}})},
                              summary);
             }
         }

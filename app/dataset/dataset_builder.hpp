@@ -12,7 +12,8 @@
 // Crops are positives with a whole labelled object, negatives that touch no box (shadowed grass
 // tagged, and sought), and synthetic positives (cut-outs and rendered litter pasted with a shadow
 // onto this set's negative crops; the simulator's litter sprites likewise) and synthetic
-// negatives (the simulator's leaves, twigs and flowers on grass, tagged distractor). Synthetic crops go to the training set only by default, so val
+// negatives (the simulator's leaves, twigs and flowers on grass, tagged distractor), also cut by the
+// crop's edge (tagged edge). Synthetic crops go to the training set only by default, so val
 // and test are real photos only. Deterministic for a seed: same inputs, same bytes.
 
 #include "patch_sampler.hpp"
@@ -40,6 +41,11 @@ struct BuildOptions {
     /// and learns that a leaf on the lawn is not litter.
     int simItemsPerGrassCrop = 1;
     int distractorsPerGrassCrop = 1;
+    /// As many again with the item's centre near the crop's edge, up to half of it outside
+    /// (sim::SyntheticItemOptions::acrossEdge, tagged edge): what the camera shows of an item the
+    /// robot passes at the side of its lane. Distractors likewise, so a part-seen leaf stays no-trash.
+    int simEdgeItemsPerGrassCrop = 1;
+    int edgeDistractorsPerGrassCrop = 1;
     std::vector<Subset> syntheticSets{Subset::Train};
     SplitFractions fractions;
     int jpegQuality = 92;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace parkbot::sim {
 
@@ -113,14 +114,44 @@ SyntheticItem compositeItem(const cv::Mat& grassBgr, ItemKind kind, std::uint64_
     std::copy(colour, colour + 3, out.appearance.bgr);
     out.appearance.lookSeed = seed * 0x9E3779B97F4A7C15ULL + 0x5EED;
     out.placement.pixel_m = o.patchSize_m / grassBgr.cols;
-    out.placement.centre_px = {(0.5 + random.uniform(-o.maxCentreOffset, o.maxCentreOffset)) * grassBgr.cols - 0.5,
-                               (0.5 + random.uniform(-o.maxCentreOffset, o.maxCentreOffset)) * grassBgr.rows - 0.5};
-    out.placement.yaw_rad = random.uniform(-kPi, kPi);
+    const double spritePixel_m = std::clamp(0.5 * out.placement.pixel_m, 0.0005, 0.01);
+    const cv::Mat sprite = renderItemSprite(out.appearance, spritePixel_m);
+    const auto drawPose = [&] {
+        if (o.acrossEdge) {
+            const double side = random.uniform(0, 1) < 0.5 ? -1.0 : 1.0;
+            const double across = side * random.uniform(o.maxCentreOffset, 0.5), along = random.uniform(-0.5, 0.5);
+            const bool acrossX = random.uniform(0, 1) < 0.5;
+            out.placement.centre_px = {(0.5 + (acrossX ? across : along)) * grassBgr.cols - 0.5,
+                                       (0.5 + (acrossX ? along : across)) * grassBgr.rows - 0.5};
+        } else {
+            out.placement.centre_px = {(0.5 + random.uniform(-o.maxCentreOffset, o.maxCentreOffset)) * grassBgr.cols - 0.5,
+                                       (0.5 + random.uniform(-o.maxCentreOffset, o.maxCentreOffset)) * grassBgr.rows - 0.5};
+        }
+        out.placement.yaw_rad = random.uniform(-kPi, kPi);
+    };
+    drawPose();
+    if (o.acrossEdge) {
+        // The item's whole area in image pixels, against what a placement leaves inside the image:
+        // a sliver is no picture of an item, so such a pose is drawn again (16 poses at most; the
+        // last one is kept, with its share).
+        std::vector<cv::Mat> channels;
+        cv::split(sprite, channels);
+        const double scale_px = spritePixel_m / out.placement.pixel_m;
+        const double whole = cv::sum(channels[3])[0] * scale_px * scale_px;
+        for (int pose = 1;; ++pose) {
+            cv::Mat blank(grassBgr.size(), CV_8UC3, cv::Scalar::all(0));
+            ItemPlacement dry = out.placement;
+            dry.shadowStrength = 0.0;
+            out.visibleShare = whole > 0 ? std::min(1.0, cv::sum(compositeSprite(blank, sprite, spritePixel_m, dry))[0] / whole) : 0.0;
+            if (out.visibleShare >= o.minVisibleShare || pose == 16)
+                break;
+            drawPose();
+        }
+    }
     const double sun = random.uniform(-kPi, kPi);
     out.placement.shadowDirection = {std::cos(sun), std::sin(sun)};
-    const double spritePixel_m = std::clamp(0.5 * out.placement.pixel_m, 0.0005, 0.01);
     out.bgr = grassBgr.clone();
-    out.mask = compositeSprite(out.bgr, renderItemSprite(out.appearance, spritePixel_m), spritePixel_m, out.placement);
+    out.mask = compositeSprite(out.bgr, sprite, spritePixel_m, out.placement);
     return out;
 }
 

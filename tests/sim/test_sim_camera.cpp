@@ -107,6 +107,7 @@ private slots:
     void capIsThreeCentimetresInTheFrame();
     void framesAndCompositesAreDeterministic();
     void compositorRefusesBadImages();
+    void edgeItemsAreCutByTheFrameButNeverASliver();
     void texturesToolAvoidsObjectsAndRepeatsItself();
     void badLabelLineIsNamed();
     void photoCutoutsHaveMasksAndComposite();
@@ -317,6 +318,36 @@ void TestSimCamera::compositorRefusesBadImages()
     QVERIFY(errorOf([] { compositeItem(cv::Mat(10, 10, CV_8UC1), ItemKind::Can, 1); }).find("BGR") != std::string::npos);
     ItemAppearance look;
     QVERIFY(errorOf([&] { renderItemSprite(look, 0.5); }).find("pixel size") != std::string::npos);
+}
+
+// What the camera shows of an item passed at the side of the lane: the dataset's edge crops.
+void TestSimCamera::edgeItemsAreCutByTheFrameButNeverASliver()
+{
+    const cv::Mat grass = GrassAtlas::standard().tileImage(4).clone();
+    SyntheticItemOptions edge;
+    edge.acrossEdge = true;
+    int cut = 0;
+    for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+        const ItemKind kind = seed % 3 == 0 ? ItemKind::BottleCap : seed % 3 == 1 ? ItemKind::Wrapper : ItemKind::Leaf;
+        const SyntheticItem item = compositeItem(grass, kind, seed, edge);
+        // The centre lies in the band 0.3..0.5 of the side from the middle, on one axis at least.
+        const double ox = std::abs((item.placement.centre_px.x + 0.5) / grass.cols - 0.5);
+        const double oy = std::abs((item.placement.centre_px.y + 0.5) / grass.rows - 0.5);
+        QVERIFY2(std::max(ox, oy) >= 0.3 - 1e-9 && std::max(ox, oy) <= 0.5 + 1e-9, qPrintable(QString::number(seed)));
+        // Never less than 40 % of the item inside (16 tries allow that to fail, not for these seeds).
+        QVERIFY2(item.visibleShare >= 0.4, qPrintable(QStringLiteral("seed %1 share %2").arg(seed).arg(item.visibleShare)));
+        QVERIFY(cv::countNonZero(item.mask) > 0);
+        cut += item.visibleShare < 0.9 ? 1 : 0;
+        // Same seed, same crop.
+        QCOMPARE(cv::norm(item.bgr, compositeItem(grass, kind, seed, edge).bgr, cv::NORM_INF), 0.0);
+    }
+    // Many are really cut by the edge, not merely near it (29 of 60 when written).
+    QVERIFY2(cut >= 20, qPrintable(QString::number(cut)));
+    // The usual placement keeps its draws: the same crop as before edges existed for that seed.
+    const SyntheticItem centred = compositeItem(grass, ItemKind::Wrapper, 42);
+    QCOMPARE(centred.visibleShare, 1.0);
+    const double cx = std::abs((centred.placement.centre_px.x + 0.5) / grass.cols - 0.5);
+    QVERIFY(cx <= 0.3 + 1e-9);
 }
 
 void TestSimCamera::texturesToolAvoidsObjectsAndRepeatsItself()

@@ -31,6 +31,11 @@ cv::Mat compositeSprite(cv::Mat& imageBgr, const cv::Mat& spriteBgra, double spr
 struct SyntheticItemOptions {
     double patchSize_m = 0.3;       ///< ground side the whole image covers (the camera's 0.3 m patch)
     double maxCentreOffset = 0.3;   ///< centre drawn within +-this share of the side from the middle
+    /// Instead, the centre drawn near one edge (offset maxCentreOffset..0.5 of the side from the
+    /// middle on one axis, anywhere on the other), so up to half the item lies outside the image:
+    /// an item the robot passes at the side of its lane, seen in the patch's edge in every frame.
+    bool acrossEdge = false;
+    double minVisibleShare = 0.4;   ///< with acrossEdge: a pose leaving less of the item's area inside is drawn again (16 at most)
     double sizeScaleMin = 0.85, sizeScaleMax = 1.15; ///< as the simulated world draws sizes
 };
 
@@ -40,6 +45,7 @@ struct SyntheticItem {
     cv::Mat mask;                   ///< the item's coverage (CV_8UC1)
     ItemAppearance appearance;      ///< what was drawn (kind, size, colours)
     ItemPlacement placement;
+    double visibleShare = 1.0;      ///< of the item's area, the share inside the image (measured with acrossEdge)
 };
 
 /// For `parkbot dataset build`: one item of `kind` (trash or distractor) with a look, size,
