@@ -15,3 +15,12 @@ add_dependencies(test_dataset_build parkbot)
 # A robot's capture folder made into a dataset (parkbot dataset split).
 parkbot_add_qt_test(NAME test_capture_split SOURCES test_capture_split.cpp
                     LIBS parkbot_dataset parkbot_testsupport opencv_imgcodecs opencv_imgproc LABEL unit TIMEOUT 60)
+# The training tool's figures and its card's JSON (tools/train/metrics.py: the standard library
+# only, so no PyTorch is needed to test it).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME test_train_metrics COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_train_metrics.py)
+  set_tests_properties(test_train_metrics PROPERTIES LABELS unit TIMEOUT 30)
+else()
+  message(WARNING "python3 not found: test_train_metrics (tools/train/metrics.py) is not registered")
+endif()

@@ -70,3 +70,15 @@ def recall(labels, scores, threshold):
     tp = sum(1 for s in pos if s >= threshold)
     lo, hi = wilson(tp, len(pos))
     return {"n": len(pos), "detected": tp, "rate": tp / len(pos) if pos else float("nan"), "ci95": [lo, hi]}
+
+
+def json_safe(value):
+    """NaN (a rate of an empty class, a precision with no trash called) as null: JSON has no NaN,
+    and a card holding one is refused by every reader, Parkbot's own included."""
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value

@@ -38,6 +38,21 @@ class CompactNet(nn.Module):
         return self.head(self.dropout(x))
 
 
+class Ensemble(nn.Module):
+    """Several trained networks as one graph: the mean of their scores (logits), so one ONNX file
+    and one card, at the cost of one forward pass per member."""
+
+    def __init__(self, members):
+        super().__init__()
+        self.members = nn.ModuleList(members)
+
+    def forward(self, x):
+        out = self.members[0](x)
+        for m in self.members[1:]:
+            out = out + m(x)
+        return out * (1.0 / len(self.members))
+
+
 def build(arch, classes=2):
     import torchvision
     if arch == "compact":

@@ -50,6 +50,9 @@ def parse_args(argv):
                    help="use all real train crops but only N random synthetic ones per epoch (default -1: all)")
     p.add_argument("--val-every", type=int, default=1, metavar="K",
                    help="score val/ every K epochs and keep the best (0: keep the last epoch)")
+    p.add_argument("--members", type=int, default=1, metavar="K",
+                   help="train K networks (seeds S, S+1, ...), each keeping its best val epoch, and export one "
+                        "graph that averages their scores (default 1)")
     p.add_argument("--name", default=None, help="model name in the card (default: the file's stem)")
     p.add_argument("--report", default=None, help="CSV of every val/test crop's p(trash)")
     p.add_argument("--command", default=None, help=argparse.SUPPRESS)  # set by `parkbot train`
@@ -64,6 +67,8 @@ def parse_args(argv):
         p.error(f"--input {a.input}: must be 32..512")
     if a.epochs < 1:
         p.error("--epochs must be at least 1")
+    if a.members < 1 or a.members > 8:
+        p.error(f"--members {a.members}: must be 1..8")
     return a
 
 
@@ -213,33 +218,15 @@ def opencv_check(onnx_path, images, torch_scores, input_px):
             "ms_per_frame_opencv_1thread_python": ms}
 
 
-def main(argv):
-    a = parse_args(argv)
+def train_member(a, seed, time_budget, items, images, labels, idx):
+    """One network from scratch with its own seed; the epoch kept is the best on val."""
     import torch
     import augment
     import metrics
     import models
-    import onnx_export
-
-    torch.manual_seed(a.seed)
-    random.seed(a.seed)
-    np.random.seed(a.seed)
-    torch.set_num_threads(a.threads)
-    torch.use_deterministic_algorithms(True)
-    g = torch.Generator().manual_seed(a.seed)
-
-    if not os.path.isdir(a.dataset):
-        fail(f"{a.dataset}: no such folder")
-    items = read_items(a.dataset)
-    t_load = time.time()
-    images = load_images(a.dataset, items, a.input)
-    labels = np.array([i[1] for i in items])
-    sets = np.array([i[2] for i in items])
-    print(f"train: {len(items)} crops loaded in {time.time() - t_load:.0f} s "
-          + " ".join(f"{s}={int((sets == s).sum())}" for s in SETS), file=sys.stderr)
-    idx = {s: np.where(sets == s)[0] for s in SETS}
+    torch.manual_seed(seed)
+    g = torch.Generator().manual_seed(seed)
     tr = idx["train"]
-
     model = models.build(a.arch)
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=5e-4)
     synthetic = np.array(["synthetic" in items[k][3] for k in tr], bool)
@@ -260,7 +247,6 @@ def main(argv):
     steps_per_epoch = math.ceil(epoch_size / a.batch)
     planned_epochs = a.epochs
     best = (-1.0, None, 0)
-    val_tags = [items[k][3] for k in idx["val"]]
     val_labels = labels[idx["val"]].tolist()
     t0 = time.time()
     step = 0
@@ -302,13 +288,49 @@ def main(argv):
         else:
             print(f"train: epoch {epoch}/{planned_epochs} loss {total / epoch_size:.4f} ({elapsed:.0f} s)", file=sys.stderr)
             best = (0.0, copy.deepcopy(model.state_dict()), epoch)
-        if a.time_budget is not None and epoch == 1:
-            fits = max(1, int(a.time_budget * 60 / elapsed))
+        if time_budget is not None and epoch == 1:
+            fits = max(1, int(time_budget * 60 / elapsed))
             if fits < planned_epochs:
-                print(f"train: --time-budget {a.time_budget} min fits {fits} epochs: schedule shortened", file=sys.stderr)
+                print(f"train: --time-budget {time_budget} min fits {fits} epochs: schedule shortened", file=sys.stderr)
                 planned_epochs = fits
-    train_seconds = time.time() - t0
     model.load_state_dict(best[1])
+    if a.members > 1:
+        print(f"train: member seed {seed}: best epoch {best[2]}, val balanced accuracy {best[0]:.4f}", file=sys.stderr)
+    return {"model": model, "seed": seed, "best_epoch": best[2], "val_balanced_accuracy_at_0.5": best[0],
+            "planned_epochs": planned_epochs, "epochs_run": epoch, "epoch_size": epoch_size,
+            "seconds": round(time.time() - t0, 1)}
+
+
+def main(argv):
+    a = parse_args(argv)
+    import torch
+    import augment
+    import metrics
+    import models
+    import onnx_export
+
+    random.seed(a.seed)
+    np.random.seed(a.seed)
+    torch.set_num_threads(a.threads)
+    torch.use_deterministic_algorithms(True)
+
+    if not os.path.isdir(a.dataset):
+        fail(f"{a.dataset}: no such folder")
+    items = read_items(a.dataset)
+    t_load = time.time()
+    images = load_images(a.dataset, items, a.input)
+    labels = np.array([i[1] for i in items])
+    sets = np.array([i[2] for i in items])
+    print(f"train: {len(items)} crops loaded in {time.time() - t_load:.0f} s "
+          + " ".join(f"{s}={int((sets == s).sum())}" for s in SETS), file=sys.stderr)
+    idx = {s: np.where(sets == s)[0] for s in SETS}
+    budget = None if a.time_budget is None else a.time_budget / a.members
+    runs = [train_member(a, a.seed + k, budget, items, images, labels, idx) for k in range(a.members)]
+    train_seconds = sum(r["seconds"] for r in runs)
+    planned_epochs, epoch, epoch_size = runs[0]["planned_epochs"], runs[0]["epochs_run"], runs[0]["epoch_size"]
+    model = runs[0]["model"] if a.members == 1 else models.Ensemble([r["model"] for r in runs])
+    val_tags = [items[k][3] for k in idx["val"]]
+    val_labels = labels[idx["val"]].tolist()
 
     val_scores = predict(model, images[idx["val"]])
     threshold = calibrate(val_labels, val_scores, ["shadow" in t for t in val_tags])
@@ -329,7 +351,7 @@ def main(argv):
     command = a.command or ("python3 tools/train/train.py " + " ".join(argv))
     card = {
         "name": name,
-        "architecture": a.arch,
+        "architecture": a.arch if a.members == 1 else f"{a.members} x {a.arch}, scores averaged",
         "input": {"width": a.input, "height": a.input, "channel_order": "RGB", "scale": 1.0 / 255.0,
                   "mean": MEAN, "std": STD},
         "output": {"layout": "softmax", "trash_index": 1},
@@ -340,14 +362,17 @@ def main(argv):
                     "crops": {s: int(len(idx[s])) for s in SETS}},
         "training_command": command,
         "training": {"seed": a.seed, "threads": a.threads, "epochs_planned": planned_epochs, "epochs_run": epoch, "crops_per_epoch": epoch_size,
-                     "best_epoch": best[2], "seconds": round(train_seconds, 1), "batch": a.batch, "lr": a.lr,
+                     "best_epoch": runs[0]["best_epoch"], "seconds": round(train_seconds, 1), "batch": a.batch, "lr": a.lr,
                      "augmentation": augment.DESCRIPTION, "from_scratch": True,
-                     "onnx_opset": onnx_export.OPSET, "identity_nodes_replaced": replaced},
+                     "onnx_opset": onnx_export.OPSET, "identity_nodes_replaced": replaced,
+                     **({} if a.members == 1 else {"members": [
+                         {"seed": r["seed"], "best_epoch": r["best_epoch"], "seconds": r["seconds"],
+                          "val_balanced_accuracy_at_0.5": r["val_balanced_accuracy_at_0.5"]} for r in runs]})},
         "metrics": {**result, "parameters": models.parameter_count(model), "onnx_bytes": os.path.getsize(a.out), **check},
     }
     card_path = os.path.splitext(a.out)[0] + ".card.json"
     with open(card_path, "w") as f:
-        json.dump(card, f, indent=2, sort_keys=False)
+        json.dump(metrics.json_safe(card), f, indent=2, sort_keys=False, allow_nan=False)
         f.write("\n")
     if a.report:
         with open(a.report, "w", newline="") as f:
