@@ -41,6 +41,7 @@
 #include <QJsonObject>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTest>
 
 #include <cmath>
@@ -214,6 +215,32 @@ void TestStationBackgrounds::jpegTilesAreDecoded()
     source->cancel(TileId{16, b.x0, b.y0});
     source->request(TileId{16, b.x0, b.y0});
     source->cancel(TileId{16, b.x0, b.y0});
+    QTest::qWait(200);
+    QCOMPARE(ready.count(), 1);
+}
+
+// Regression: a cancel that came after the worker thread had already read the tile still let it
+// through (jpegTilesAreDecoded failed once under the full suite's load: 2 tiles served, not 1).
+// Made certain here: the GUI thread sleeps, without handling events, while the worker reads.
+void TestStationBackgrounds::tileCancelledAfterTheWorkerReadItIsNotServed()
+{
+    const QString path = dir_.filePath(QStringLiteral("cancel.mbtiles"));
+    const TileBlock b = blockAround(kOrigin, 16, 0);
+    const QString err = test::writeMbtiles(path, {{"name", "cancel"}, {"format", "png"}}, {{16, b.x0, b.y0, "PNG"}});
+    QVERIFY2(err.isEmpty(), qPrintable(err));
+    QString error;
+    auto source = MbtilesTileSource::open(path, &error);
+    QVERIFY2(source, qPrintable(error));
+    QSignalSpy ready(source.get(), &TileSource::tileReady);
+    const TileId tile{16, b.x0, b.y0};
+    source->request(tile);
+    QThread::msleep(300); // the worker reads and decodes it; its delivery waits in our event queue
+    source->cancel(tile);
+    QTest::qWait(200);
+    QCOMPARE(ready.count(), 0);
+    // Asked for again, it is served once.
+    source->request(tile);
+    QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 1, 5000);
     QTest::qWait(200);
     QCOMPARE(ready.count(), 1);
 }

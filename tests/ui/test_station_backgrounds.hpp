@@ -14,6 +14,7 @@ private slots:
     void mbtilesTilesShowWhereTheyBelongOnTheMap();
     void missingTileShowsTheLowerZoomEnlarged();
     void jpegTilesAreDecoded();
+    void tileCancelledAfterTheWorkerReadItIsNotServed();
     void nonMbtilesFilesGiveClearErrors();
     // world files and images
     void worldFileParserNamesTheLine();

@@ -89,14 +89,21 @@ QString MbtilesTileSource::attribution() const { return QString::fromStdString(m
 
 void MbtilesTileSource::request(TileId tile)
 {
+    requested_.insert(tile);
     worker_->markWanted(tile);
     QMetaObject::invokeMethod(worker_, [w = worker_, tile] { w->load(tile); }, Qt::QueuedConnection);
 }
 
-void MbtilesTileSource::cancel(TileId tile) { worker_->unmark(tile); }
+void MbtilesTileSource::cancel(TileId tile)
+{
+    requested_.remove(tile);
+    worker_->unmark(tile);
+}
 
 void MbtilesTileSource::delivered(TileId tile, const QImage& image, const QString& error)
 {
+    if (!requested_.remove(tile))
+        return; // cancelled after the worker had read it
     if (image.isNull())
         emit tileUnavailable(tile, error);
     else

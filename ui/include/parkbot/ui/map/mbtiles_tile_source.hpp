@@ -6,6 +6,7 @@
 
 #include "parkbot/ui/map/tile_source.hpp"
 
+#include <QSet>
 #include <QThread>
 
 #include <memory>
@@ -43,6 +44,9 @@ private:
     QString path_;
     QThread thread_;
     MbtilesWorker* worker_;
+    /// Tiles asked for and not cancelled, on the GUI thread: the worker's own set stops a tile
+    /// still queued, this one a tile the worker had already read when the cancel came.
+    QSet<TileId> requested_;
 };
 
 } // namespace parkbot::ui::map
