@@ -126,12 +126,16 @@ void TestLinkLossy::relayIsSeededAndImpairs()
         std::vector<int> arrived;
         for (int k = 0; k < 200; ++k)
             client.writeDatagram(QByteArray::number(k), QHostAddress::LocalHost, relay.relay().port());
+        // Done when every datagram is either dropped or delivered, and every delivered one has
+        // arrived. Regression: waiting only for "all in, all delivered arrived" ended at once when
+        // the relay had taken in all 200 but sent none yet (both counts 0), failing 2 runs in 6.
+        const parkbot::test::RelayCounts& counts = relay.relay().toServerCounts();
         (void)QTest::qWaitFor(
             [&] {
                 while (server.hasPendingDatagrams())
                     arrived.push_back(server.receiveDatagram().data().toInt());
-                return relay.relay().toServerCounts().in.load() == 200
-                       && arrived.size() == relay.relay().toServerCounts().delivered.load();
+                return counts.in.load() == 200 && counts.delivered.load() + counts.dropped.load() == 200 + counts.duplicated.load()
+                       && arrived.size() == counts.delivered.load();
             },
             5000);
         QCOMPARE(relay.relay().toServerCounts().in.load(), std::uint64_t(200));
