@@ -82,13 +82,15 @@ public:
     int maxZoom() const override { return 19; }
     QString attribution() const override { return {}; }
     QString spec() const override { return QStringLiteral("instant"); }
-    void request(TileId t) override
+
+protected:
+    void startLoading(TileId t) override
     {
         QImage img(256, 256, QImage::Format_RGB32);
         img.fill(QColor(40 + 10 * (t.x % 8), 120, 40 + 10 * (t.y % 8)));
-        emit tileReady(t, img);
+        serve(t, img);
     }
-    void cancel(TileId) override {}
+    void stopLoading(TileId) override {}
 };
 
 void renderFrame(MapView& view, QImage& target) { view.viewport()->render(&target); }

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace parkbot::sim {
 
@@ -134,10 +133,10 @@ SyntheticItem compositeItem(const cv::Mat& grassBgr, ItemKind kind, std::uint64_
         // The item's whole area in image pixels, against what a placement leaves inside the image:
         // a sliver is no picture of an item, so such a pose is drawn again (16 poses at most; the
         // last one is kept, with its share).
-        std::vector<cv::Mat> channels;
-        cv::split(sprite, channels);
+        cv::Mat spriteAlpha;
+        cv::extractChannel(sprite, spriteAlpha, 3);
         const double scale_px = spritePixel_m / out.placement.pixel_m;
-        const double whole = cv::sum(channels[3])[0] * scale_px * scale_px;
+        const double whole = cv::sum(spriteAlpha)[0] * scale_px * scale_px;
         for (int pose = 1;; ++pose) {
             cv::Mat blank(grassBgr.size(), CV_8UC3, cv::Scalar::all(0));
             ItemPlacement dry = out.placement;

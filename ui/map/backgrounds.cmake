@@ -13,6 +13,7 @@ target_sources(parkbot_ui_map PRIVATE
   ${_pb_bg_inc}/background_factory.hpp
   ${_pb_bg_inc}/image_offset_widget.hpp
   ${CMAKE_CURRENT_LIST_DIR}/mbtiles_worker.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/tile_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tile_layer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mbtiles_tile_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/xyz_tile_source.cpp

@@ -87,27 +87,21 @@ int MbtilesTileSource::minZoom() const { return metadata().minZoom; }
 int MbtilesTileSource::maxZoom() const { return metadata().maxZoom; }
 QString MbtilesTileSource::attribution() const { return QString::fromStdString(metadata().attribution); }
 
-void MbtilesTileSource::request(TileId tile)
+void MbtilesTileSource::startLoading(TileId tile)
 {
-    requested_.insert(tile);
     worker_->markWanted(tile);
     QMetaObject::invokeMethod(worker_, [w = worker_, tile] { w->load(tile); }, Qt::QueuedConnection);
 }
 
-void MbtilesTileSource::cancel(TileId tile)
-{
-    requested_.remove(tile);
-    worker_->unmark(tile);
-}
+// The worker skips a tile cancelled while queued; one it had already read is dropped by serve().
+void MbtilesTileSource::stopLoading(TileId tile) { worker_->unmark(tile); }
 
 void MbtilesTileSource::delivered(TileId tile, const QImage& image, const QString& error)
 {
-    if (!requested_.remove(tile))
-        return; // cancelled after the worker had read it
     if (image.isNull())
-        emit tileUnavailable(tile, error);
+        refuse(tile, error);
     else
-        emit tileReady(tile, image);
+        serve(tile, image);
 }
 
 } // namespace parkbot::ui::map

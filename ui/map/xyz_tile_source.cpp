@@ -30,16 +30,16 @@ XyzTileSource::XyzTileSource(std::unique_ptr<comms::tiles::XyzTileFetcher> fetch
                 QImage image;
                 // Decoding a 256-px tile takes well under a millisecond: done here, on arrival.
                 if (image.loadFromData(bytes))
-                    emit tileReady(TileId{z, x, y}, image);
+                    serve(TileId{z, x, y}, image);
                 else
-                    emit tileUnavailable(TileId{z, x, y}, tr("tile %1/%2/%3 from %4 is not a readable image")
-                                                              .arg(z)
-                                                              .arg(x)
-                                                              .arg(y)
-                                                              .arg(fetcher_->urlTemplate()));
+                    refuse(TileId{z, x, y}, tr("tile %1/%2/%3 from %4 is not a readable image")
+                                                .arg(z)
+                                                .arg(x)
+                                                .arg(y)
+                                                .arg(fetcher_->urlTemplate()));
             });
     connect(fetcher_.get(), &XyzTileFetcher::tileFailed, this,
-            [this](int z, int x, int y, const QString& reason) { emit tileUnavailable(TileId{z, x, y}, reason); });
+            [this](int z, int x, int y, const QString& reason) { refuse(TileId{z, x, y}, reason); });
 }
 
 void XyzTileSource::setZoomRange(int minZoom, int maxZoom)
@@ -48,8 +48,8 @@ void XyzTileSource::setZoomRange(int minZoom, int maxZoom)
     maxZoom_ = std::clamp(maxZoom, minZoom_, 24);
 }
 
-void XyzTileSource::request(TileId tile) { fetcher_->request(tile.z, tile.x, tile.y); }
-void XyzTileSource::cancel(TileId tile) { fetcher_->cancel(tile.z, tile.x, tile.y); }
+void XyzTileSource::startLoading(TileId tile) { fetcher_->request(tile.z, tile.x, tile.y); }
+void XyzTileSource::stopLoading(TileId tile) { fetcher_->cancel(tile.z, tile.x, tile.y); }
 
 QString XyzTileSource::defaultAttributionFor(const QString& urlTemplate)
 {

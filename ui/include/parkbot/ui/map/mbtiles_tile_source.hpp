@@ -6,7 +6,6 @@
 
 #include "parkbot/ui/map/tile_source.hpp"
 
-#include <QSet>
 #include <QThread>
 
 #include <memory>
@@ -31,11 +30,13 @@ public:
     int maxZoom() const override;
     QString attribution() const override;
     QString spec() const override { return path_; }
-    void request(TileId tile) override;
-    void cancel(TileId tile) override;
 
     /// The file's metadata (name, format, bounds...).
     const records::MbtilesMetadata& metadata() const;
+
+protected:
+    void startLoading(TileId tile) override;
+    void stopLoading(TileId tile) override;
 
 private:
     MbtilesTileSource(QString path, MbtilesWorker* worker);
@@ -44,9 +45,6 @@ private:
     QString path_;
     QThread thread_;
     MbtilesWorker* worker_;
-    /// Tiles asked for and not cancelled, on the GUI thread: the worker's own set stops a tile
-    /// still queued, this one a tile the worker had already read when the cancel came.
-    QSet<TileId> requested_;
 };
 
 } // namespace parkbot::ui::map

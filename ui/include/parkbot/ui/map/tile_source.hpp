@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QMetaType>
 #include <QObject>
+#include <QSet>
 #include <QString>
 
 namespace parkbot::ui::map {
@@ -27,14 +28,27 @@ public:
     virtual QString spec() const = 0;
 
     /// Asks for an XYZ tile; repeated requests of a pending tile are harmless.
-    virtual void request(TileId tile) = 0;
-    /// The tile is no longer wanted: drop the request if it has not been served yet.
-    virtual void cancel(TileId tile) = 0;
+    void request(TileId tile);
+    /// The tile is no longer wanted: it is not served, even when its loading had finished on a
+    /// worker thread and its delivery was already on the way to the GUI thread.
+    void cancel(TileId tile);
 
 signals:
     void tileReady(parkbot::ui::map::TileId tile, const QImage& image);
     /// The source has no such tile or gave up on it; the layer keeps showing a lower zoom.
     void tileUnavailable(parkbot::ui::map::TileId tile, const QString& reason);
+
+protected:
+    /// The source's own work: start loading a tile, or stop (best effort: it may finish anyway).
+    virtual void startLoading(TileId tile) = 0;
+    virtual void stopLoading(TileId tile) = 0;
+    /// A source hands over what it loaded (or why it could not) on the GUI thread; it reaches
+    /// the signals only while the tile is still wanted.
+    void serve(TileId tile, const QImage& image);
+    void refuse(TileId tile, const QString& reason);
+
+private:
+    QSet<TileId> wanted_; ///< requested and neither cancelled nor served yet (GUI thread)
 };
 
 } // namespace parkbot::ui::map

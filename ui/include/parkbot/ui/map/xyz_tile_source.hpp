@@ -22,13 +22,15 @@ public:
     QString attribution() const override { return attribution_; }
     void setAttribution(const QString& text) { attribution_ = text; }
     QString spec() const override { return fetcher_->urlTemplate(); }
-    void request(TileId tile) override;
-    void cancel(TileId tile) override;
 
     comms::tiles::XyzTileFetcher* fetcher() const { return fetcher_.get(); }
 
     /// The usual attribution for well-known servers (OpenStreetMap), else empty.
     static QString defaultAttributionFor(const QString& urlTemplate);
+
+protected:
+    void startLoading(TileId tile) override;
+    void stopLoading(TileId tile) override;
 
 private:
     explicit XyzTileSource(std::unique_ptr<comms::tiles::XyzTileFetcher> fetcher);
