@@ -53,6 +53,9 @@ def parse_args(argv):
     p.add_argument("--members", type=int, default=1, metavar="K",
                    help="train K networks (seeds S, S+1, ...), each keeping its best val epoch, and export one "
                         "graph that averages their scores (default 1)")
+    p.add_argument("--shadow-negative-weight", type=float, default=1.0, metavar="W",
+                   help="weight of a shadowed-grass negative crop in the loss, against 1 for every other crop "
+                        "(default 1: the class weights alone)")
     p.add_argument("--name", default=None, help="model name in the card (default: the file's stem)")
     p.add_argument("--report", default=None, help="CSV of every val/test crop's p(trash)")
     p.add_argument("--command", default=None, help=argparse.SUPPRESS)  # set by `parkbot train`
@@ -67,6 +70,8 @@ def parse_args(argv):
         p.error(f"--input {a.input}: must be 32..512")
     if a.epochs < 1:
         p.error("--epochs must be at least 1")
+    if not 0.0 < a.shadow_negative_weight <= 20.0:
+        p.error(f"--shadow-negative-weight {a.shadow_negative_weight}: must be in (0, 20]")
     if a.members < 1 or a.members > 8:
         p.error(f"--members {a.members}: must be 1..8")
     return a
@@ -218,6 +223,15 @@ def opencv_check(onnx_path, images, torch_scores, input_px):
             "ms_per_frame_opencv_1thread_python": ms}
 
 
+def crop_weighted_loss(scores, y, class_weight, crop_weight, label_smoothing=0.05):
+    """torch's class-weighted, label-smoothed cross-entropy with each crop's term also multiplied
+    by crop_weight, divided as the weighted mean is (by the weights the batch holds), so all
+    weights 1 give exactly torch.nn.CrossEntropyLoss(weight=class_weight)."""
+    import torch.nn.functional as F
+    per_crop = F.cross_entropy(scores, y, weight=class_weight, label_smoothing=label_smoothing, reduction="none")
+    return (per_crop * crop_weight).sum() / (class_weight[y] * crop_weight).sum()
+
+
 def train_member(a, seed, time_budget, items, images, labels, idx):
     """One network from scratch with its own seed; the epoch kept is the best on val."""
     import torch
@@ -244,6 +258,15 @@ def train_member(a, seed, time_budget, items, images, labels, idx):
         fail(f"{a.dataset}: train/ needs both trash and no-trash images")
     class_weight = counts.sum() / (2 * counts)
     loss_fn = torch.nn.CrossEntropyLoss(weight=class_weight, label_smoothing=0.05)
+    # Shadowed grass is where a false alarm costs most (the robot stops for nothing under every
+    # tree): its crops can weigh more than the rest. Weight 1 keeps the plain loss, bit for bit.
+    shadow_negative = np.array([labels[k] == 0 and "shadow" in items[k][3] for k in range(len(items))], bool)
+
+    def batch_loss(scores, y, sel):
+        if a.shadow_negative_weight == 1.0:
+            return loss_fn(scores, y)
+        crop_weight = torch.where(torch.from_numpy(shadow_negative[sel]), a.shadow_negative_weight, 1.0)
+        return crop_weighted_loss(scores, y, class_weight, crop_weight)
     steps_per_epoch = math.ceil(epoch_size / a.batch)
     planned_epochs = a.epochs
     best = (-1.0, None, 0)
@@ -271,7 +294,7 @@ def train_member(a, seed, time_budget, items, images, labels, idx):
             for group in opt.param_groups:
                 group["lr"] = lr
             opt.zero_grad()
-            loss = loss_fn(model(x), y)
+            loss = batch_loss(model(x), y, sel)
             loss.backward()
             opt.step()
             total += float(loss) * len(sel)
@@ -363,6 +386,7 @@ def main(argv):
         "training_command": command,
         "training": {"seed": a.seed, "threads": a.threads, "epochs_planned": planned_epochs, "epochs_run": epoch, "crops_per_epoch": epoch_size,
                      "best_epoch": runs[0]["best_epoch"], "seconds": round(train_seconds, 1), "batch": a.batch, "lr": a.lr,
+                     "shadow_negative_weight": a.shadow_negative_weight,
                      "augmentation": augment.DESCRIPTION, "from_scratch": True,
                      "onnx_opset": onnx_export.OPSET, "identity_nodes_replaced": replaced,
                      **({} if a.members == 1 else {"members": [
