@@ -325,6 +325,18 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
             robotModel_ = QString::fromStdString(model->describe());
         if (const auto rule = perception::parseRuleStatusText(text.toStdString())) {
             robotRule_ = rule;
+            // The camera panel judges frames and fires triggers by the robot's own rule (a learned
+            // model's card threshold, not the paper's 0.5), else its verdicts and the robot's part.
+            // The robot names it at boot and again at arming: only a change restarts the chart.
+            const perception::DecisionParameters& shown = camera_->decisionParameters();
+            if (shown.frameThreshold != rule->frameThreshold || shown.triggerAbove != rule->triggerAbove ||
+                shown.window != rule->window) {
+                try {
+                    camera_->setDecisionParameters(*rule);
+                } catch (const Error& e) {
+                    report(kWarning, tr("The robot's rule \"%1\" cannot be shown: %2").arg(text, QString::fromUtf8(e.what())));
+                }
+            }
             // The trial opened at the upload, before the robot named its rule at arming.
             const qint64 trial = live_->run().currentTrial();
             if (trial && recorder_->writer()) {

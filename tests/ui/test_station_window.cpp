@@ -49,6 +49,7 @@ private slots:
     void stationHelpListsTheOptions();
     void demoRunsTheRealRobotOnTheMapAndRecordsIt();
     void regressionStationDestroyedWithoutStart();
+    void regressionLiveCameraJudgesByTheRobotsRule();
 
 private:
     QTemporaryDir dir_;
@@ -268,6 +269,37 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QVERIFY(row.has_value());
     const QJsonObject thresholds = QJsonDocument::fromJson(QByteArray::fromStdString(row->thresholdsJson)).object();
     QVERIFY2(thresholds.value(QStringLiteral("frame_p")).toDouble() > 0.5, row->thresholdsJson.c_str());
+}
+
+// Regression: the live camera panel kept the paper's 0.5 after the robot had named its rule (the
+// default model's card threshold), so its TRASH captions and its triggers were not the robot's.
+void TestStationWindow::regressionLiveCameraJudgesByTheRobotsRule()
+{
+    station::StationOptions o = options();
+    o.databasePath = dir_.filePath(QStringLiteral("rule.sqlite"));
+    o.demo = true;
+    o.demoSpeedUp = 20;
+    station::Station s(o);
+    QVERIFY(s.start());
+    ui::livemap::CameraPanel* camera = s.live()->cameraPanel();
+    QTRY_VERIFY_WITH_TIMEOUT(camera->frameCount() > 20, 60000);
+    QSignalSpy ended(&s.live()->live().run(), &comms::station::RunController::trialEnded);
+    QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
+    QVERIFY(ended.wait(15000));
+
+    records::SqliteStoreOptions readOnly;
+    readOnly.readOnly = true;
+    records::SqliteTrialStore store(o.databasePath.toStdString(), readOnly);
+    const auto trials = store.listTrials({});
+    QCOMPARE(trials.size(), std::size_t(1));
+    const auto row = store.trial(trials.front().id);
+    QVERIFY(row.has_value());
+    const QJsonObject recorded = QJsonDocument::fromJson(QByteArray::fromStdString(row->thresholdsJson)).object();
+    const double robotFrameP = recorded.value(QStringLiteral("frame_p")).toDouble();
+    QVERIFY2(robotFrameP > 0.5, row->thresholdsJson.c_str()); // the learned default's, so 0.5 cannot pass
+    QCOMPARE(camera->decisionParameters().frameThreshold, robotFrameP);
+    QCOMPARE(camera->decisionParameters().triggerAbove, recorded.value(QStringLiteral("moving_average")).toDouble());
+    QCOMPARE(camera->decisionParameters().window, recorded.value(QStringLiteral("window")).toInt());
 }
 
 QTEST_MAIN(TestStationWindow)
