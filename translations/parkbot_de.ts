@@ -2,113 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name></name>
-    <message>
-        <source>%1 cannot be negative (%2).</source>
-        <translation>%1 darf nicht negativ sein (%2).</translation>
-    </message>
-    <message>
-        <source>Enter how many items were placed on the field (at least 1).</source>
-        <translation>Eingeben, wie viele Objekte auf dem Feld ausgelegt wurden (mindestens 1).</translation>
-    </message>
-    <message>
-        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
-        <translation>Überfahren (%1) darf die ausgelegten Objekte (%2) nicht übersteigen.</translation>
-    </message>
-    <message>
-        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
-        <translation>Erkannt (%1) darf Überfahren (%2) nicht übersteigen: ein Objekt wird nur erkannt, wenn der Roboter darüber gefahren ist.</translation>
-    </message>
-    <message>
-        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
-        <translation>Aufgesammelt von erkannten (%1) darf Erkannt (%2) nicht übersteigen.</translation>
-    </message>
-    <message>
-        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
-        <translation>Eingesammelte Objekte (%1) dürfen die ausgelegten Objekte (%2) nicht übersteigen.</translation>
-    </message>
-    <message>
-        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
-        <translation>Aufgesammelt von erkannten (%1) darf die eingesammelten Objekte (%2) nicht übersteigen.</translation>
-    </message>
-    <message>
-        <source>Item %1: enter what it is (bottle, can, ...).</source>
-        <translation>Objekt %1: eingeben, was es ist (Flasche, Dose, ...).</translation>
-    </message>
-    <message>
-        <source>Item %1: give both latitude and longitude, or neither.</source>
-        <translation>Objekt %1: entweder Breite und Länge angeben oder keines von beiden.</translation>
-    </message>
-    <message>
-        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
-        <translation>Objekt %1: Breite %2 liegt außerhalb von -90..90 Grad.</translation>
-    </message>
-    <message>
-        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
-        <translation>Objekt %1: Länge %2 liegt außerhalb von -180..180 Grad.</translation>
-    </message>
-    <message>
-        <source>The item list has %1 items but %2 were placed.</source>
-        <translation>Die Objektliste enthält %1 Objekte, aber %2 wurden ausgelegt.</translation>
-    </message>
-    <message>
-        <source>The item list marks %1 collected but the count says %2.</source>
-        <translation>Die Objektliste markiert %1 als eingesammelt, aber die Zählung sagt %2.</translation>
-    </message>
-    <message>
-        <source>%1 %</source>
-        <translation>%1 %</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>%1 min %2 s</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min %3 s</source>
-        <translation>%1 h %2 min %3 s</translation>
-    </message>
-    <message>
-        <source>recording</source>
-        <translation>wird aufgezeichnet</translation>
-    </message>
-    <message>
-        <source>completed</source>
-        <translation>abgeschlossen</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abgebrochen</translation>
-    </message>
-    <message>
-        <source>e-stopped</source>
-        <translation>per Not-Halt gestoppt</translation>
-    </message>
-    <message>
-        <source>failed</source>
-        <translation>fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
-    <message>
-        <source>No ground truth: enter the operator&apos;s count below.</source>
-        <translation>Keine Ground Truth: unten die Zählung des Bedieners eingeben.</translation>
-    </message>
-    <message>
-        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
-        <translation>Zahlen, die am Ende des Versuchs aufgezeichnet wurden (die Ground Truth der Simulation oder die Zusammenfassung des Versuchs).</translation>
-    </message>
-    <message>
-        <source>Figures from the operator&apos;s count entered after the trial.</source>
-        <translation>Zahlen aus der nach dem Versuch eingegebenen Zählung des Bedieners.</translation>
-    </message>
-</context>
-<context>
     <name>DetectionOutcome</name>
     <message>
         <source>pending</source>
@@ -230,6 +123,18 @@
     <message>
         <source>Compare</source>
         <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>free space unknown</source>
+        <translation>freier Speicher unbekannt</translation>
+    </message>
+    <message>
+        <source>%1 GB free</source>
+        <translation>%1 GB frei</translation>
+    </message>
+    <message>
+        <source>%1 MB free</source>
+        <translation>%1 MB frei</translation>
     </message>
 </context>
 <context>
@@ -376,6 +281,10 @@
         <source>battery low (%1 %)</source>
         <translation>Akku schwach (%1 %)</translation>
     </message>
+    <message>
+        <source>holding: %1</source>
+        <translation>hält: %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::BoundaryRecorder</name>
@@ -414,6 +323,29 @@
     <message>
         <source>Recording (a point every %1 m): %2</source>
         <translation>Aufzeichnung (ein Punkt alle %1 m): %2</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::comms::station::CaptureController</name>
+    <message>
+        <source>the robot changed before it answered</source>
+        <translation>der Roboter wurde gewechselt, bevor er antwortete</translation>
+    </message>
+    <message>
+        <source>no robot to capture with</source>
+        <translation>kein Roboter zum Aufnehmen</translation>
+    </message>
+    <message>
+        <source>capture label: %1</source>
+        <translation>Aufnahme-Label: %1</translation>
+    </message>
+    <message>
+        <source>capture: 1 in %1 frames</source>
+        <translation>Aufnahme: 1 von %1 Frames</translation>
+    </message>
+    <message>
+        <source>capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)</source>
+        <translation>Aufnahme ist auf diesem Roboter nicht aktiviert (parkbot-onboard mit --capture-dir DIR starten)</translation>
     </message>
 </context>
 <context>
@@ -832,6 +764,18 @@
         <source>station closed</source>
         <translation>Station geschlossen</translation>
     </message>
+    <message>
+        <source>Dataset capture</source>
+        <translation>Datensatz-Aufnahme</translation>
+    </message>
+    <message>
+        <source>Capture: %1</source>
+        <translation>Aufnahme: %1</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s rule &quot;%1&quot; cannot be shown: %2</source>
+        <translation>Die Regel des Roboters „%1“ kann nicht angezeigt werden: %2</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -1035,6 +979,91 @@ Leer: das einfache Gitter.</translation>
     <message>
         <source>%1 m²</source>
         <translation>%1 m²</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::live::CapturePanel</name>
+    <message>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <source>Trash</source>
+        <translation>Müll</translation>
+    </message>
+    <message>
+        <source>No trash</source>
+        <translation>Kein Müll</translation>
+    </message>
+    <message>
+        <source>Stop saving frames</source>
+        <translation>Speichern der Frames beenden</translation>
+    </message>
+    <message>
+        <source>Save the camera&apos;s frames as trash: drive over litter laid out on the lawn</source>
+        <translation>Kamera-Frames als Müll speichern: über auf dem Rasen ausgelegten Müll fahren</translation>
+    </message>
+    <message>
+        <source>Save the camera&apos;s frames as no-trash: drive over clean lawn, shade included</source>
+        <translation>Kamera-Frames als kein Müll speichern: über sauberen Rasen fahren, Schatten eingeschlossen</translation>
+    </message>
+    <message>
+        <source>Save 1 frame in</source>
+        <translation>1 Frame speichern von</translation>
+    </message>
+    <message>
+        <source> camera frames</source>
+        <translation> Kamera-Frames</translation>
+    </message>
+    <message>
+        <source>Consecutive frames are nearly the same picture: saving every 4th at 20 frames/s keeps 5 a second</source>
+        <translation>Aufeinanderfolgende Frames sind fast dasselbe Bild: jedes 4. bei 20 Frames/s ergibt 5 pro Sekunde</translation>
+    </message>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <source>CAPTURING as %1</source>
+        <translation>NIMMT AUF als %1</translation>
+    </message>
+    <message>
+        <source>TRASH</source>
+        <translation>MÜLL</translation>
+    </message>
+    <message>
+        <source>NO TRASH</source>
+        <translation>KEIN MÜLL</translation>
+    </message>
+    <message>
+        <source>Ready: not capturing</source>
+        <translation>Bereit: keine Aufnahme</translation>
+    </message>
+    <message>
+        <source>STOPPED by an error</source>
+        <translation>durch einen Fehler GESTOPPT</translation>
+    </message>
+    <message>
+        <source>Not enabled on this robot</source>
+        <translation>Auf diesem Roboter nicht aktiviert</translation>
+    </message>
+    <message>
+        <source>No capture status from a robot</source>
+        <translation>Kein Aufnahmestatus von einem Roboter</translation>
+    </message>
+    <message>
+        <source>Start parkbot-onboard with --capture-dir DIR to capture</source>
+        <translation>parkbot-onboard mit --capture-dir DIR starten, um aufzunehmen</translation>
+    </message>
+    <message>
+        <source>Trash: %1 frames · No trash: %2 frames
+Dropped: %3 · %4</source>
+        <translation>Müll: %1 Frames · Kein Müll: %2 Frames
+Verworfen: %3 · %4</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -1746,6 +1775,37 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Trail</source>
         <translation>Spur</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::map::Background</name>
+    <message>
+        <source>Offline tiles</source>
+        <translation>Offline-Kacheln</translation>
+    </message>
+    <message>
+        <source>Offline tiles: %1</source>
+        <translation>Offline-Kacheln: %1</translation>
+    </message>
+    <message>
+        <source>Map tiles</source>
+        <translation>Kartenkacheln</translation>
+    </message>
+    <message>
+        <source>Image: %1</source>
+        <translation>Bild: %1</translation>
+    </message>
+    <message>
+        <source>Grid (no imagery)</source>
+        <translation>Raster (keine Luftbilder)</translation>
+    </message>
+    <message>
+        <source>Tile server: %1</source>
+        <translation>Kachelserver: %1</translation>
+    </message>
+    <message>
+        <source>Map backgrounds (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Offline tiles (*.mbtiles);;Georeferenced images (*.png *.jpg *.jpeg *.tif *.tiff)</source>
+        <translation>Kartenhintergründe (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Offline-Kacheln (*.mbtiles);;Georeferenzierte Bilder (*.png *.jpg *.jpeg *.tif *.tiff)</translation>
     </message>
 </context>
 <context>
@@ -2716,6 +2776,110 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Distractors picked</source>
         <translation>Aufgesammelte Störobjekte</translation>
+    </message>
+    <message>
+        <source>%1 cannot be negative (%2).</source>
+        <translation>%1 darf nicht negativ sein (%2).</translation>
+    </message>
+    <message>
+        <source>Enter how many items were placed on the field (at least 1).</source>
+        <translation>Eingeben, wie viele Objekte auf dem Feld ausgelegt wurden (mindestens 1).</translation>
+    </message>
+    <message>
+        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
+        <translation>Überfahren (%1) darf die ausgelegten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
+        <translation>Erkannt (%1) darf Überfahren (%2) nicht übersteigen: ein Objekt wird nur erkannt, wenn der Roboter darüber gefahren ist.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
+        <translation>Aufgesammelt von erkannten (%1) darf Erkannt (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
+        <translation>Eingesammelte Objekte (%1) dürfen die ausgelegten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
+        <translation>Aufgesammelt von erkannten (%1) darf die eingesammelten Objekte (%2) nicht übersteigen.</translation>
+    </message>
+    <message>
+        <source>Item %1: enter what it is (bottle, can, ...).</source>
+        <translation>Objekt %1: eingeben, was es ist (Flasche, Dose, ...).</translation>
+    </message>
+    <message>
+        <source>Item %1: give both latitude and longitude, or neither.</source>
+        <translation>Objekt %1: entweder Breite und Länge angeben oder keines von beiden.</translation>
+    </message>
+    <message>
+        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
+        <translation>Objekt %1: Breite %2 liegt außerhalb von -90..90 Grad.</translation>
+    </message>
+    <message>
+        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
+        <translation>Objekt %1: Länge %2 liegt außerhalb von -180..180 Grad.</translation>
+    </message>
+    <message>
+        <source>The item list has %1 items but %2 were placed.</source>
+        <translation>Die Objektliste enthält %1 Objekte, aber %2 wurden ausgelegt.</translation>
+    </message>
+    <message>
+        <source>The item list marks %1 collected but the count says %2.</source>
+        <translation>Die Objektliste markiert %1 als eingesammelt, aber die Zählung sagt %2.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min %3 s</source>
+        <translation>%1 h %2 min %3 s</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>per Not-Halt gestoppt</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>No ground truth: enter the operator&apos;s count below.</source>
+        <translation>Keine Ground Truth: unten die Zählung des Bedieners eingeben.</translation>
+    </message>
+    <message>
+        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
+        <translation>Zahlen, die am Ende des Versuchs aufgezeichnet wurden (die Ground Truth der Simulation oder die Zusammenfassung des Versuchs).</translation>
+    </message>
+    <message>
+        <source>Figures from the operator&apos;s count entered after the trial.</source>
+        <translation>Zahlen aus der nach dem Versuch eingegebenen Zählung des Bedieners.</translation>
     </message>
 </context>
 <context>
@@ -4386,6 +4550,45 @@ Empfangene signierte Frames: %5.</translation>
     </message>
 </context>
 <context>
+    <name>parkbot::ui::tools::FieldCommands</name>
+    <message>
+        <source>Draw obstacle</source>
+        <translation>Hindernis zeichnen</translation>
+    </message>
+    <message>
+        <source>Delete obstacle</source>
+        <translation>Hindernis löschen</translation>
+    </message>
+    <message>
+        <source>Rename field</source>
+        <translation>Feld umbenennen</translation>
+    </message>
+    <message>
+        <source>Move vertex</source>
+        <translation>Eckpunkt verschieben</translation>
+    </message>
+    <message>
+        <source>Insert vertex</source>
+        <translation>Eckpunkt einfügen</translation>
+    </message>
+    <message>
+        <source>Delete vertex</source>
+        <translation>Eckpunkt löschen</translation>
+    </message>
+    <message>
+        <source>Move boundary</source>
+        <translation>Grenze verschieben</translation>
+    </message>
+    <message>
+        <source>Move obstacle</source>
+        <translation>Hindernis verschieben</translation>
+    </message>
+    <message>
+        <source>Draw boundary</source>
+        <translation>Grenze zeichnen</translation>
+    </message>
+</context>
+<context>
     <name>parkbot::ui::tools::FieldEditorController</name>
     <message>
         <source>&amp;New Field</source>
@@ -4693,6 +4896,10 @@ Empfangene signierte Frames: %5.</translation>
             <numerusform>%n Warnung oder Hinweis.</numerusform>
             <numerusform>%n Warnungen oder Hinweise.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>No problems: every check passes. Each edit is checked again; a problem would be listed here and marked on the map.</source>
+        <translation>Keine Probleme: alle Prüfungen bestanden. Jede Änderung wird erneut geprüft; ein Problem würde hier aufgeführt und auf der Karte markiert.</translation>
     </message>
 </context>
 <context>

@@ -2,113 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
-    <name></name>
-    <message>
-        <source>%1 cannot be negative (%2).</source>
-        <translation>%1 no puede ser negativo (%2).</translation>
-    </message>
-    <message>
-        <source>Enter how many items were placed on the field (at least 1).</source>
-        <translation>Introduzca cuántos objetos se colocaron en el campo (al menos 1).</translation>
-    </message>
-    <message>
-        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
-        <translation>Los objetos pasados por encima (%1) no pueden superar los colocados (%2).</translation>
-    </message>
-    <message>
-        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
-        <translation>Los detectados (%1) no pueden superar los pasados por encima (%2): un objeto solo se detecta si el robot pasó por encima de él.</translation>
-    </message>
-    <message>
-        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
-        <translation>Los recogidos de los detectados (%1) no pueden superar los detectados (%2).</translation>
-    </message>
-    <message>
-        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
-        <translation>Los objetos retirados (%1) no pueden superar los objetos colocados (%2).</translation>
-    </message>
-    <message>
-        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
-        <translation>Los recogidos de los detectados (%1) no pueden superar los objetos retirados (%2).</translation>
-    </message>
-    <message>
-        <source>Item %1: enter what it is (bottle, can, ...).</source>
-        <translation>Objeto %1: indique qué es (botella, lata, ...).</translation>
-    </message>
-    <message>
-        <source>Item %1: give both latitude and longitude, or neither.</source>
-        <translation>Objeto %1: indique la latitud y la longitud, o ninguna de las dos.</translation>
-    </message>
-    <message>
-        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
-        <translation>Objeto %1: la latitud %2 está fuera de -90..90 grados.</translation>
-    </message>
-    <message>
-        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
-        <translation>Objeto %1: la longitud %2 está fuera de -180..180 grados.</translation>
-    </message>
-    <message>
-        <source>The item list has %1 items but %2 were placed.</source>
-        <translation>La lista de objetos tiene %1 objetos, pero se colocaron %2.</translation>
-    </message>
-    <message>
-        <source>The item list marks %1 collected but the count says %2.</source>
-        <translation>La lista de objetos marca %1 retirados, pero el recuento dice %2.</translation>
-    </message>
-    <message>
-        <source>%1 %</source>
-        <translation>%1 %</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>%1 min %2 s</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min %3 s</source>
-        <translation>%1 h %2 min %3 s</translation>
-    </message>
-    <message>
-        <source>recording</source>
-        <translation>registrando</translation>
-    </message>
-    <message>
-        <source>completed</source>
-        <translation>completado</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abortado</translation>
-    </message>
-    <message>
-        <source>e-stopped</source>
-        <translation>detenido por emergencia</translation>
-    </message>
-    <message>
-        <source>failed</source>
-        <translation>fallido</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>interrumpido</translation>
-    </message>
-    <message>
-        <source>No ground truth: enter the operator&apos;s count below.</source>
-        <translation>Sin verdad de terreno: introduzca abajo el recuento del operador.</translation>
-    </message>
-    <message>
-        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
-        <translation>Cifras registradas al final del ensayo (la verdad de la simulación o el resumen del ensayo).</translation>
-    </message>
-    <message>
-        <source>Figures from the operator&apos;s count entered after the trial.</source>
-        <translation>Cifras del recuento del operador introducido tras el ensayo.</translation>
-    </message>
-</context>
-<context>
     <name>DetectionOutcome</name>
     <message>
         <source>pending</source>
@@ -230,6 +123,18 @@
     <message>
         <source>Compare</source>
         <translation>Comparar</translation>
+    </message>
+    <message>
+        <source>free space unknown</source>
+        <translation>espacio libre desconocido</translation>
+    </message>
+    <message>
+        <source>%1 GB free</source>
+        <translation>%1 GB libres</translation>
+    </message>
+    <message>
+        <source>%1 MB free</source>
+        <translation>%1 MB libres</translation>
     </message>
 </context>
 <context>
@@ -376,6 +281,10 @@
         <source>battery low (%1 %)</source>
         <translation>batería baja (%1 %)</translation>
     </message>
+    <message>
+        <source>holding: %1</source>
+        <translation>en espera: %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::BoundaryRecorder</name>
@@ -414,6 +323,29 @@
     <message>
         <source>Recording (a point every %1 m): %2</source>
         <translation>Grabando (un punto cada %1 m): %2</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::comms::station::CaptureController</name>
+    <message>
+        <source>the robot changed before it answered</source>
+        <translation>el robot cambió antes de responder</translation>
+    </message>
+    <message>
+        <source>no robot to capture with</source>
+        <translation>no hay robot con el que capturar</translation>
+    </message>
+    <message>
+        <source>capture label: %1</source>
+        <translation>etiqueta de captura: %1</translation>
+    </message>
+    <message>
+        <source>capture: 1 in %1 frames</source>
+        <translation>captura: 1 de cada %1 fotogramas</translation>
+    </message>
+    <message>
+        <source>capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)</source>
+        <translation>la captura no está activada en este robot (inicie parkbot-onboard con --capture-dir DIR)</translation>
     </message>
 </context>
 <context>
@@ -832,6 +764,18 @@
         <source>station closed</source>
         <translation>estación cerrada</translation>
     </message>
+    <message>
+        <source>Dataset capture</source>
+        <translation>Captura de datos</translation>
+    </message>
+    <message>
+        <source>Capture: %1</source>
+        <translation>Captura: %1</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s rule &quot;%1&quot; cannot be shown: %2</source>
+        <translation>La regla del robot «%1» no se puede mostrar: %2</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -1035,6 +979,91 @@ Vacío: la cuadrícula simple.</translation>
     <message>
         <source>%1 m²</source>
         <translation>%1 m²</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::live::CapturePanel</name>
+    <message>
+        <source>Off</source>
+        <translation>Apagado</translation>
+    </message>
+    <message>
+        <source>Trash</source>
+        <translation>Basura</translation>
+    </message>
+    <message>
+        <source>No trash</source>
+        <translation>Sin basura</translation>
+    </message>
+    <message>
+        <source>Stop saving frames</source>
+        <translation>Dejar de guardar fotogramas</translation>
+    </message>
+    <message>
+        <source>Save the camera&apos;s frames as trash: drive over litter laid out on the lawn</source>
+        <translation>Guardar los fotogramas de la cámara como basura: pasar sobre basura colocada en el césped</translation>
+    </message>
+    <message>
+        <source>Save the camera&apos;s frames as no-trash: drive over clean lawn, shade included</source>
+        <translation>Guardar los fotogramas de la cámara como sin basura: pasar sobre césped limpio, sombra incluida</translation>
+    </message>
+    <message>
+        <source>Save 1 frame in</source>
+        <translation>Guardar 1 fotograma de cada</translation>
+    </message>
+    <message>
+        <source> camera frames</source>
+        <translation> fotogramas de cámara</translation>
+    </message>
+    <message>
+        <source>Consecutive frames are nearly the same picture: saving every 4th at 20 frames/s keeps 5 a second</source>
+        <translation>Los fotogramas consecutivos son casi la misma imagen: guardar uno de cada 4 a 20 fotogramas/s deja 5 por segundo</translation>
+    </message>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Robot: %1</translation>
+    </message>
+    <message>
+        <source>CAPTURING as %1</source>
+        <translation>CAPTURANDO como %1</translation>
+    </message>
+    <message>
+        <source>TRASH</source>
+        <translation>BASURA</translation>
+    </message>
+    <message>
+        <source>NO TRASH</source>
+        <translation>SIN BASURA</translation>
+    </message>
+    <message>
+        <source>Ready: not capturing</source>
+        <translation>Preparado: sin capturar</translation>
+    </message>
+    <message>
+        <source>STOPPED by an error</source>
+        <translation>DETENIDO por un error</translation>
+    </message>
+    <message>
+        <source>Not enabled on this robot</source>
+        <translation>No activado en este robot</translation>
+    </message>
+    <message>
+        <source>No capture status from a robot</source>
+        <translation>Ningún estado de captura de un robot</translation>
+    </message>
+    <message>
+        <source>Start parkbot-onboard with --capture-dir DIR to capture</source>
+        <translation>Inicie parkbot-onboard con --capture-dir DIR para capturar</translation>
+    </message>
+    <message>
+        <source>Trash: %1 frames · No trash: %2 frames
+Dropped: %3 · %4</source>
+        <translation>Basura: %1 fotogramas · Sin basura: %2 fotogramas
+Descartados: %3 · %4</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Falló: %1</translation>
     </message>
 </context>
 <context>
@@ -1746,6 +1775,37 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Trail</source>
         <translation>Rastro</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::map::Background</name>
+    <message>
+        <source>Offline tiles</source>
+        <translation>Teselas sin conexión</translation>
+    </message>
+    <message>
+        <source>Offline tiles: %1</source>
+        <translation>Teselas sin conexión: %1</translation>
+    </message>
+    <message>
+        <source>Map tiles</source>
+        <translation>Teselas de mapa</translation>
+    </message>
+    <message>
+        <source>Image: %1</source>
+        <translation>Imagen: %1</translation>
+    </message>
+    <message>
+        <source>Grid (no imagery)</source>
+        <translation>Cuadrícula (sin imágenes)</translation>
+    </message>
+    <message>
+        <source>Tile server: %1</source>
+        <translation>Servidor de teselas: %1</translation>
+    </message>
+    <message>
+        <source>Map backgrounds (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Offline tiles (*.mbtiles);;Georeferenced images (*.png *.jpg *.jpeg *.tif *.tiff)</source>
+        <translation>Fondos de mapa (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Teselas sin conexión (*.mbtiles);;Imágenes georreferenciadas (*.png *.jpg *.jpeg *.tif *.tiff)</translation>
     </message>
 </context>
 <context>
@@ -2716,6 +2776,110 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Distractors picked</source>
         <translation>Distractores recogidos</translation>
+    </message>
+    <message>
+        <source>%1 cannot be negative (%2).</source>
+        <translation>%1 no puede ser negativo (%2).</translation>
+    </message>
+    <message>
+        <source>Enter how many items were placed on the field (at least 1).</source>
+        <translation>Introduzca cuántos objetos se colocaron en el campo (al menos 1).</translation>
+    </message>
+    <message>
+        <source>Driven over (%1) cannot exceed the items placed (%2).</source>
+        <translation>Los objetos pasados por encima (%1) no pueden superar los colocados (%2).</translation>
+    </message>
+    <message>
+        <source>Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.</source>
+        <translation>Los detectados (%1) no pueden superar los pasados por encima (%2): un objeto solo se detecta si el robot pasó por encima de él.</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed detected (%2).</source>
+        <translation>Los recogidos de los detectados (%1) no pueden superar los detectados (%2).</translation>
+    </message>
+    <message>
+        <source>Items collected (%1) cannot exceed the items placed (%2).</source>
+        <translation>Los objetos retirados (%1) no pueden superar los objetos colocados (%2).</translation>
+    </message>
+    <message>
+        <source>Picked of detected (%1) cannot exceed the items collected (%2).</source>
+        <translation>Los recogidos de los detectados (%1) no pueden superar los objetos retirados (%2).</translation>
+    </message>
+    <message>
+        <source>Item %1: enter what it is (bottle, can, ...).</source>
+        <translation>Objeto %1: indique qué es (botella, lata, ...).</translation>
+    </message>
+    <message>
+        <source>Item %1: give both latitude and longitude, or neither.</source>
+        <translation>Objeto %1: indique la latitud y la longitud, o ninguna de las dos.</translation>
+    </message>
+    <message>
+        <source>Item %1: latitude %2 is outside -90..90 degrees.</source>
+        <translation>Objeto %1: la latitud %2 está fuera de -90..90 grados.</translation>
+    </message>
+    <message>
+        <source>Item %1: longitude %2 is outside -180..180 degrees.</source>
+        <translation>Objeto %1: la longitud %2 está fuera de -180..180 grados.</translation>
+    </message>
+    <message>
+        <source>The item list has %1 items but %2 were placed.</source>
+        <translation>La lista de objetos tiene %1 objetos, pero se colocaron %2.</translation>
+    </message>
+    <message>
+        <source>The item list marks %1 collected but the count says %2.</source>
+        <translation>La lista de objetos marca %1 retirados, pero el recuento dice %2.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min %3 s</source>
+        <translation>%1 h %2 min %3 s</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>registrando</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>completado</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abortado</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>detenido por emergencia</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>No ground truth: enter the operator&apos;s count below.</source>
+        <translation>Sin verdad de terreno: introduzca abajo el recuento del operador.</translation>
+    </message>
+    <message>
+        <source>Figures recorded at the end of the trial (the simulation&apos;s truth or the trial&apos;s summary).</source>
+        <translation>Cifras registradas al final del ensayo (la verdad de la simulación o el resumen del ensayo).</translation>
+    </message>
+    <message>
+        <source>Figures from the operator&apos;s count entered after the trial.</source>
+        <translation>Cifras del recuento del operador introducido tras el ensayo.</translation>
     </message>
 </context>
 <context>
@@ -4386,6 +4550,45 @@ Tramas firmadas recibidas: %5.</translation>
     </message>
 </context>
 <context>
+    <name>parkbot::ui::tools::FieldCommands</name>
+    <message>
+        <source>Draw obstacle</source>
+        <translation>Dibujar obstáculo</translation>
+    </message>
+    <message>
+        <source>Delete obstacle</source>
+        <translation>Eliminar obstáculo</translation>
+    </message>
+    <message>
+        <source>Rename field</source>
+        <translation>Renombrar campo</translation>
+    </message>
+    <message>
+        <source>Move vertex</source>
+        <translation>Mover vértice</translation>
+    </message>
+    <message>
+        <source>Insert vertex</source>
+        <translation>Insertar vértice</translation>
+    </message>
+    <message>
+        <source>Delete vertex</source>
+        <translation>Eliminar vértice</translation>
+    </message>
+    <message>
+        <source>Move boundary</source>
+        <translation>Mover límite</translation>
+    </message>
+    <message>
+        <source>Move obstacle</source>
+        <translation>Mover obstáculo</translation>
+    </message>
+    <message>
+        <source>Draw boundary</source>
+        <translation>Dibujar límite</translation>
+    </message>
+</context>
+<context>
     <name>parkbot::ui::tools::FieldEditorController</name>
     <message>
         <source>&amp;New Field</source>
@@ -4693,6 +4896,10 @@ Tramas firmadas recibidas: %5.</translation>
             <numerusform>%n advertencia o nota.</numerusform>
             <numerusform>%n advertencias o notas.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>No problems: every check passes. Each edit is checked again; a problem would be listed here and marked on the map.</source>
+        <translation>Sin problemas: todas las comprobaciones pasan. Cada edición se vuelve a comprobar; un problema aparecería aquí y marcado en el mapa.</translation>
     </message>
 </context>
 <context>

@@ -9,7 +9,9 @@ namespace parkbot::comms::station {
 using mission::MissionState;
 
 namespace {
-QString tr(const char* s) { return QCoreApplication::translate("parkbot::comms::station::Readiness", s); }
+// lupdate files these tr() calls under the enclosing namespace, so that is the context to look
+// them up in (a context of its own here left the readiness bar in English in every language).
+QString tr(const char* s) { return QCoreApplication::translate("parkbot::comms::station", s); }
 } // namespace
 
 QString readinessName(ReadinessState s)

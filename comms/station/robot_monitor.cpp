@@ -137,8 +137,10 @@ void RobotMonitor::onFrame(const mavlink::Frame& f)
         }
         break;
     case msg::NavControllerOutput::kId:
-        if (auto m = mavlink::decode<msg::NavControllerOutput>(f))
+        if (auto m = mavlink::decode<msg::NavControllerOutput>(f)) {
             snap_.crossTrack_m = m->xtrack_error;
+            snap_.hasCrossTrack = true;
+        }
         break;
     case msg::MissionCurrent::kId:
         if (auto m = mavlink::decode<msg::MissionCurrent>(f)) {

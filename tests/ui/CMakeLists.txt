@@ -37,3 +37,13 @@ add_dependencies(test_station_window parkbot parkbot-station parkbot-onboard)
 # Reviewing recorded trials (issue 12): the trials model (QAbstractItemModelTester), replay by time on the map, timeline, delete, notes, export.
 parkbot_add_qt_test(NAME test_review SOURCES test_review.cpp LIBS parkbot_ui_review parkbot_station parkbot_testsupport Qt6::Widgets TIMEOUT 90)
 parkbot_add_qt_test(NAME test_review_panels SOURCES test_review_panels.cpp LIBS parkbot_ui_review parkbot_records parkbot_testsupport Qt6::Widgets Qt6::Charts)
+# Every string the station shows has a German and a Spanish translation: lupdate over the sources
+# on copies of translations/*.ts finds nothing new or unfinished (the capture panel's strings once
+# went out in English only).
+find_program(PARKBOT_LUPDATE NAMES lupdate PATHS /usr/lib/qt6/bin NO_DEFAULT_PATH)
+if(PARKBOT_LUPDATE)
+  add_test(NAME test_translations_complete COMMAND ${CMAKE_SOURCE_DIR}/scripts/update-translations --check)
+  set_tests_properties(test_translations_complete PROPERTIES LABELS unit TIMEOUT 60)
+else()
+  message(WARNING "lupdate (qt6-l10n-tools) not found: test_translations_complete is not registered")
+endif()

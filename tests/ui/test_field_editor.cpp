@@ -27,6 +27,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QMenu>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -265,6 +266,8 @@ void TestFieldEditor::selfIntersectionShowsInThePanelUntilUndone()
     panel.resize(600, 300);
     panel.show();
     e.controller->newField();
+    QVERIFY(panel.table()->isVisible()); // a new field's missing boundary is its one row
+    QVERIFY(!panel.emptyNote()->isVisible());
     e.click(A);
     e.click(B);
     e.click(C);
@@ -272,6 +275,10 @@ void TestFieldEditor::selfIntersectionShowsInThePanelUntilUndone()
     QVERIFY(e.draft().isValid());
     QCOMPARE(panel.table()->model()->rowCount(), 0);
     QVERIFY(panel.summaryText().contains(QStringLiteral("ready to plan")));
+    // No empty grid: a line says there is nothing to list.
+    QVERIFY(!panel.table()->isVisible());
+    QVERIFY(panel.emptyNote()->isVisible());
+    QVERIFY2(panel.emptyNote()->text().startsWith(QStringLiteral("No problems")), qPrintable(panel.emptyNote()->text()));
 
     // Drag corner B across the opposite edge C-D: the ring crosses itself.
     QSignalSpy problems(e.controller, &FieldEditorController::problemsChanged);
@@ -283,6 +290,8 @@ void TestFieldEditor::selfIntersectionShowsInThePanelUntilUndone()
     QVERIFY(p);
     QAbstractItemModel* model = panel.table()->model();
     QVERIFY(model->rowCount() >= 1);
+    QVERIFY(panel.table()->isVisible());
+    QVERIFY(!panel.emptyNote()->isVisible());
     int row = -1;
     for (int r = 0; r < model->rowCount(); ++r)
         if (model->index(r, 0).data(models::ProblemListModel::CodeRole).toString() == QStringLiteral("self-intersection"))

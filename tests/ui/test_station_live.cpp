@@ -76,10 +76,26 @@ class TestStationLive : public QObject {
 private slots:
     void readinessBarKeepsItsHeightWhateverItSays();
     void readinessReasons();
+    void regressionStatusPanelDashesCrossTrackNotYetSent();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
 };
+
+// Regression: with no robot (or none that had sent NAV_CONTROLLER_OUTPUT) the status panel read
+// "Cross-track 0.0 cm", a figure nobody had measured, beside dashes for everything else.
+void TestStationLive::regressionStatusPanelDashesCrossTrackNotYetSent()
+{
+    ui::live::StatusPanel panel;
+    RobotSnapshot s;
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("crosstrack")), QStringLiteral("\u2014"));
+    QCOMPARE(panel.valueText(QStringLiteral("speed")), QStringLiteral("\u2014"));
+    s.hasCrossTrack = true;
+    s.crossTrack_m = -0.012;
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("crosstrack")), QStringLiteral("-1.2 cm"));
+}
 
 void TestStationLive::readinessReasons()
 {

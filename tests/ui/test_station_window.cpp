@@ -8,7 +8,9 @@
 #include "parkbot/comms/station/readiness.hpp"
 #include "parkbot/comms/station/run_controller.hpp"
 #include "parkbot/records/sqlite_trial_store.hpp"
+#include "parkbot/ui/live/readiness_bar.hpp"
 #include "parkbot/ui/livemap/camera_panel.hpp"
+#include "parkbot/ui/map/background_factory.hpp"
 #include "parkbot/ui/livemap/robot_layer.hpp"
 
 #include "parkbot/ui/main_window.hpp"
@@ -214,6 +216,16 @@ void TestStationWindow::germanInterface()
             docks << d->windowTitle();
         QVERIFY2(docks.contains(QStringLiteral("Planung")), qPrintable(docks.join(QLatin1Char(','))));
         QVERIFY(docks.contains(QStringLiteral("Ebenen")));
+        // Regression: strings looked up in a context lupdate had not filed them under stayed English
+        // (the readiness bar's state, the background names, the undo steps' names).
+        auto* readiness = s.window()->findChild<ui::live::ReadinessBar*>(QStringLiteral("readinessBar"));
+        QVERIFY(readiness);
+        QVERIFY2(readiness->stateText().contains(QStringLiteral("NICHT VERBUNDEN")), qPrintable(readiness->stateText()));
+        QCOMPARE(ui::map::describeBackground(ui::map::BackgroundSpec{}), QStringLiteral("Raster (keine Luftbilder)"));
+        ui::tools::FieldEditorController* editor = s.editor();
+        QVERIFY(editor->newField());
+        QVERIFY(editor->renameField(QStringLiteral("Wiese")));
+        QCOMPARE(editor->undoAction()->text(), QStringLiteral("Feld umbenennen &rückgängig machen"));
     }
     QCoreApplication::removeTranslator(&german);
 }

@@ -125,7 +125,7 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
     set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));
     set("speed", orDash(s.hasPose, tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2)));
-    set("crosstrack", tr("%1 cm").arg(s.crossTrack_m * 100, 0, 'f', 1));
+    set("crosstrack", orDash(s.hasCrossTrack, tr("%1 cm").arg(s.crossTrack_m * 100, 0, 'f', 1)));
     set("progress", s.missionTotal > 0 ? tr("%1 % (leg %2 of %3)").arg(s.progress() * 100, 0, 'f', 0).arg(s.missionSeq).arg(s.missionTotal)
                                        : QStringLiteral("\u2014"));
     set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")

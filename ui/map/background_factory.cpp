@@ -14,9 +14,11 @@
 
 namespace parkbot::ui::map {
 
-namespace {
-QString trc(const char* text) { return QCoreApplication::translate("parkbot::ui::map::Background", text); }
-} // namespace
+/// The translation context of these texts (Background::tr, which lupdate reads; a helper taking
+/// a variable would hide the strings from it).
+class Background {
+    Q_DECLARE_TR_FUNCTIONS(parkbot::ui::map::Background)
+};
 
 BackgroundSpec BackgroundSpec::parse(const QString& text)
 {
@@ -89,7 +91,7 @@ std::unique_ptr<MapLayer> makeBackgroundLayer(const QString& specText, QString* 
             if (attribution)
                 *attribution = source->attribution();
             auto tiles = std::make_unique<TileLayer>(std::move(source));
-            tiles->setName(name.isEmpty() ? trc("Offline tiles") : trc("Offline tiles: %1").arg(name));
+            tiles->setName(name.isEmpty() ? Background::tr("Offline tiles") : Background::tr("Offline tiles: %1").arg(name));
             layer = std::move(tiles);
         }
         break;
@@ -98,14 +100,14 @@ std::unique_ptr<MapLayer> makeBackgroundLayer(const QString& specText, QString* 
             if (attribution)
                 *attribution = source->attribution();
             auto tiles = std::make_unique<TileLayer>(std::move(source));
-            tiles->setName(trc("Map tiles"));
+            tiles->setName(Background::tr("Map tiles"));
             layer = std::move(tiles);
         }
         break;
     case BackgroundSpec::Kind::Image:
         if (auto image = GeoImageLayer::open(spec.location, spec.crs, &err)) {
             image->setOffset_m(spec.offsetEast_m, spec.offsetNorth_m);
-            image->setName(trc("Image: %1").arg(QFileInfo(spec.location).fileName()));
+            image->setName(Background::tr("Image: %1").arg(QFileInfo(spec.location).fileName()));
             layer = std::move(image);
         }
         break;
@@ -118,18 +120,18 @@ std::unique_ptr<MapLayer> makeBackgroundLayer(const QString& specText, QString* 
 QString describeBackground(const BackgroundSpec& spec)
 {
     switch (spec.kind) {
-    case BackgroundSpec::Kind::Grid: return trc("Grid (no imagery)");
-    case BackgroundSpec::Kind::MbTiles: return trc("Offline tiles: %1").arg(QFileInfo(spec.location).fileName());
-    case BackgroundSpec::Kind::UrlTemplate: return trc("Tile server: %1").arg(spec.location);
+    case BackgroundSpec::Kind::Grid: return Background::tr("Grid (no imagery)");
+    case BackgroundSpec::Kind::MbTiles: return Background::tr("Offline tiles: %1").arg(QFileInfo(spec.location).fileName());
+    case BackgroundSpec::Kind::UrlTemplate: return Background::tr("Tile server: %1").arg(spec.location);
     case BackgroundSpec::Kind::Image:
-        return trc("Image: %1").arg(QFileInfo(spec.location).fileName());
+        return Background::tr("Image: %1").arg(QFileInfo(spec.location).fileName());
     }
     return {};
 }
 
 QString backgroundFileFilter()
 {
-    return trc("Map backgrounds (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Offline tiles (*.mbtiles);;"
+    return Background::tr("Map backgrounds (*.mbtiles *.png *.jpg *.jpeg *.tif *.tiff);;Offline tiles (*.mbtiles);;"
                "Georeferenced images (*.png *.jpg *.jpeg *.tif *.tiff)");
 }
 

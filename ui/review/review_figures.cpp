@@ -6,13 +6,13 @@
 
 namespace parkbot::ui::review {
 
-/// The translation context of these texts.
+/// The translation context of these texts. Called by its own name, never an alias: lupdate
+/// does not follow a `using` and would file the strings under an empty context.
 class ReviewFiguresText {
     Q_DECLARE_TR_FUNCTIONS(parkbot::ui::review::ReviewFiguresText)
 };
 
 namespace {
-using Text = ReviewFiguresText;
 
 bool hasRecordedFigures(const records::TableIv& f)
 {
@@ -60,7 +60,7 @@ QStringList validateOperatorTruth(const records::GroundTruthRow& t, const std::v
     QStringList problems;
     const auto negative = [&](int v, const char* what) {
         if (v < 0)
-            problems << Text::tr("%1 cannot be negative (%2).").arg(Text::tr(what)).arg(v);
+            problems << ReviewFiguresText::tr("%1 cannot be negative (%2).").arg(ReviewFiguresText::tr(what)).arg(v);
     };
     negative(t.itemsTotal, QT_TRANSLATE_NOOP("parkbot::ui::review::ReviewFiguresText", "Items placed"));
     negative(t.itemsCollected, QT_TRANSLATE_NOOP("parkbot::ui::review::ReviewFiguresText", "Items collected"));
@@ -70,19 +70,19 @@ QStringList validateOperatorTruth(const records::GroundTruthRow& t, const std::v
     negative(t.falseDetections, QT_TRANSLATE_NOOP("parkbot::ui::review::ReviewFiguresText", "False detections"));
     negative(t.distractorsPicked, QT_TRANSLATE_NOOP("parkbot::ui::review::ReviewFiguresText", "Distractors picked"));
     if (t.itemsTotal <= 0)
-        problems << Text::tr("Enter how many items were placed on the field (at least 1).");
+        problems << ReviewFiguresText::tr("Enter how many items were placed on the field (at least 1).");
     if (t.drivenOver > t.itemsTotal)
-        problems << Text::tr("Driven over (%1) cannot exceed the items placed (%2).").arg(t.drivenOver).arg(t.itemsTotal);
+        problems << ReviewFiguresText::tr("Driven over (%1) cannot exceed the items placed (%2).").arg(t.drivenOver).arg(t.itemsTotal);
     if (t.detected > t.drivenOver)
-        problems << Text::tr("Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.")
+        problems << ReviewFiguresText::tr("Detected (%1) cannot exceed driven over (%2): an item is detected only when the robot drove over it.")
                         .arg(t.detected)
                         .arg(t.drivenOver);
     if (t.pickedOfDetected > t.detected)
-        problems << Text::tr("Picked of detected (%1) cannot exceed detected (%2).").arg(t.pickedOfDetected).arg(t.detected);
+        problems << ReviewFiguresText::tr("Picked of detected (%1) cannot exceed detected (%2).").arg(t.pickedOfDetected).arg(t.detected);
     if (t.itemsCollected > t.itemsTotal)
-        problems << Text::tr("Items collected (%1) cannot exceed the items placed (%2).").arg(t.itemsCollected).arg(t.itemsTotal);
+        problems << ReviewFiguresText::tr("Items collected (%1) cannot exceed the items placed (%2).").arg(t.itemsCollected).arg(t.itemsTotal);
     if (t.pickedOfDetected > t.itemsCollected)
-        problems << Text::tr("Picked of detected (%1) cannot exceed the items collected (%2).").arg(t.pickedOfDetected).arg(t.itemsCollected);
+        problems << ReviewFiguresText::tr("Picked of detected (%1) cannot exceed the items collected (%2).").arg(t.pickedOfDetected).arg(t.itemsCollected);
     if (!items.empty()) {
         int collected = 0;
         for (std::size_t i = 0; i < items.size(); ++i) {
@@ -91,18 +91,18 @@ QStringList validateOperatorTruth(const records::GroundTruthRow& t, const std::v
             if (it.collected)
                 ++collected;
             if (QString::fromStdString(it.kind).trimmed().isEmpty())
-                problems << Text::tr("Item %1: enter what it is (bottle, can, ...).").arg(row);
+                problems << ReviewFiguresText::tr("Item %1: enter what it is (bottle, can, ...).").arg(row);
             if (it.lat_deg.has_value() != it.lon_deg.has_value())
-                problems << Text::tr("Item %1: give both latitude and longitude, or neither.").arg(row);
+                problems << ReviewFiguresText::tr("Item %1: give both latitude and longitude, or neither.").arg(row);
             if (it.lat_deg && !(std::abs(*it.lat_deg) <= 90.0))
-                problems << Text::tr("Item %1: latitude %2 is outside -90..90 degrees.").arg(row).arg(*it.lat_deg);
+                problems << ReviewFiguresText::tr("Item %1: latitude %2 is outside -90..90 degrees.").arg(row).arg(*it.lat_deg);
             if (it.lon_deg && !(std::abs(*it.lon_deg) <= 180.0))
-                problems << Text::tr("Item %1: longitude %2 is outside -180..180 degrees.").arg(row).arg(*it.lon_deg);
+                problems << ReviewFiguresText::tr("Item %1: longitude %2 is outside -180..180 degrees.").arg(row).arg(*it.lon_deg);
         }
         if (static_cast<int>(items.size()) != t.itemsTotal)
-            problems << Text::tr("The item list has %1 items but %2 were placed.").arg(items.size()).arg(t.itemsTotal);
+            problems << ReviewFiguresText::tr("The item list has %1 items but %2 were placed.").arg(items.size()).arg(t.itemsTotal);
         if (collected != t.itemsCollected)
-            problems << Text::tr("The item list marks %1 collected but the count says %2.").arg(collected).arg(t.itemsCollected);
+            problems << ReviewFiguresText::tr("The item list marks %1 collected but the count says %2.").arg(collected).arg(t.itemsCollected);
     }
     return problems;
 }
@@ -118,7 +118,7 @@ QString percentText(const std::optional<double>& ratio)
 {
     if (!ratio || !std::isfinite(*ratio))
         return QStringLiteral("\u2013");
-    return Text::tr("%1 %").arg(QString::number(100.0 * *ratio, 'f', 0));
+    return ReviewFiguresText::tr("%1 %").arg(QString::number(100.0 * *ratio, 'f', 0));
 }
 
 QString durationText(const std::optional<double>& seconds)
@@ -127,29 +127,29 @@ QString durationText(const std::optional<double>& seconds)
         return QStringLiteral("\u2013");
     const double s = std::round(*seconds * 10.0) / 10.0; // so 59.98 s reads 1 min 00.0 s, not 60.0 s
     if (s < 60.0)
-        return Text::tr("%1 s").arg(QString::number(s, 'f', 1));
+        return ReviewFiguresText::tr("%1 s").arg(QString::number(s, 'f', 1));
     const long long whole = static_cast<long long>(s);
     const long long h = whole / 3600, m = (whole / 60) % 60;
     const double rest = s - double(h * 3600 + m * 60);
     if (h == 0)
-        return Text::tr("%1 min %2 s").arg(m).arg(QString::number(rest, 'f', 1).rightJustified(4, QLatin1Char('0')));
-    return Text::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QLatin1Char('0')).arg(static_cast<int>(rest), 2, 10, QLatin1Char('0'));
+        return ReviewFiguresText::tr("%1 min %2 s").arg(m).arg(QString::number(rest, 'f', 1).rightJustified(4, QLatin1Char('0')));
+    return ReviewFiguresText::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QLatin1Char('0')).arg(static_cast<int>(rest), 2, 10, QLatin1Char('0'));
 }
 
 QString outcomeWord(const std::string& outcome)
 {
     if (outcome.empty())
-        return Text::tr("recording");
+        return ReviewFiguresText::tr("recording");
     if (outcome == "completed")
-        return Text::tr("completed");
+        return ReviewFiguresText::tr("completed");
     if (outcome == "aborted")
-        return Text::tr("aborted");
+        return ReviewFiguresText::tr("aborted");
     if (outcome == "e-stopped")
-        return Text::tr("e-stopped");
+        return ReviewFiguresText::tr("e-stopped");
     if (outcome == "failed")
-        return Text::tr("failed");
+        return ReviewFiguresText::tr("failed");
     if (outcome == "interrupted")
-        return Text::tr("interrupted");
+        return ReviewFiguresText::tr("interrupted");
     return QString::fromStdString(outcome);
 }
 
@@ -157,11 +157,11 @@ QString figuresSourceText(FiguresSource source)
 {
     switch (source) {
     case FiguresSource::None:
-        return Text::tr("No ground truth: enter the operator's count below.");
+        return ReviewFiguresText::tr("No ground truth: enter the operator's count below.");
     case FiguresSource::Recorded:
-        return Text::tr("Figures recorded at the end of the trial (the simulation's truth or the trial's summary).");
+        return ReviewFiguresText::tr("Figures recorded at the end of the trial (the simulation's truth or the trial's summary).");
     case FiguresSource::Operator:
-        return Text::tr("Figures from the operator's count entered after the trial.");
+        return ReviewFiguresText::tr("Figures from the operator's count entered after the trial.");
     }
     return {};
 }

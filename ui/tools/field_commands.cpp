@@ -4,9 +4,11 @@
 
 namespace parkbot::ui::tools {
 
-namespace {
-QString trc(const char* text) { return QCoreApplication::translate("parkbot::ui::tools::FieldCommands", text); }
-} // namespace
+/// The translation context of these texts (FieldCommands::tr, which lupdate reads; a helper taking
+/// a variable would hide the strings from it).
+class FieldCommands {
+    Q_DECLARE_TR_FUNCTIONS(parkbot::ui::tools::FieldCommands)
+};
 
 SetRingCommand::SetRingCommand(FieldDraft* draft, RingRef ring, Ring after, const QString& text, QUndoCommand* parent)
     : QUndoCommand(text, parent)
@@ -30,7 +32,7 @@ void SetRingCommand::undo()
 }
 
 AddObstacleCommand::AddObstacleCommand(FieldDraft* draft, Obstacle obstacle, int index)
-    : QUndoCommand(trc("Draw obstacle"))
+    : QUndoCommand(FieldCommands::tr("Draw obstacle"))
     , draft_(draft)
     , obstacle_(std::move(obstacle))
     , index_(index < 0 || index > draft->obstacleCount() ? draft->obstacleCount() : index)
@@ -50,7 +52,7 @@ void AddObstacleCommand::undo()
 }
 
 RemoveObstacleCommand::RemoveObstacleCommand(FieldDraft* draft, int index)
-    : QUndoCommand(trc("Delete obstacle"))
+    : QUndoCommand(FieldCommands::tr("Delete obstacle"))
     , draft_(draft)
     , obstacle_(draft->state().obstacles.at(static_cast<std::size_t>(index)))
     , index_(index)
@@ -70,7 +72,7 @@ void RemoveObstacleCommand::undo()
 }
 
 RenameFieldCommand::RenameFieldCommand(FieldDraft* draft, std::string name)
-    : QUndoCommand(trc("Rename field"))
+    : QUndoCommand(FieldCommands::tr("Rename field"))
     , draft_(draft)
     , before_(draft->name())
     , after_(std::move(name))
@@ -95,7 +97,7 @@ QUndoCommand* moveVertexCommand(FieldDraft* draft, RingRef ring, int vertex, Poi
     if (vertex < 0 || vertex >= static_cast<int>(r.size()))
         return nullptr;
     r[static_cast<std::size_t>(vertex)] = p;
-    return new SetRingCommand(draft, ring, std::move(r), trc("Move vertex"));
+    return new SetRingCommand(draft, ring, std::move(r), FieldCommands::tr("Move vertex"));
 }
 
 QUndoCommand* insertVertexCommand(FieldDraft* draft, RingRef ring, int before, Point2 p)
@@ -104,7 +106,7 @@ QUndoCommand* insertVertexCommand(FieldDraft* draft, RingRef ring, int before, P
     if (!draft->contains(ring) || before < 0 || before > static_cast<int>(r.size()))
         return nullptr;
     r.insert(r.begin() + before, p);
-    return new SetRingCommand(draft, ring, std::move(r), trc("Insert vertex"));
+    return new SetRingCommand(draft, ring, std::move(r), FieldCommands::tr("Insert vertex"));
 }
 
 QUndoCommand* removeVertexCommand(FieldDraft* draft, RingRef ring, int vertex)
@@ -113,7 +115,7 @@ QUndoCommand* removeVertexCommand(FieldDraft* draft, RingRef ring, int vertex)
     if (r.size() <= 3 || vertex < 0 || vertex >= static_cast<int>(r.size()))
         return nullptr;
     r.erase(r.begin() + vertex);
-    return new SetRingCommand(draft, ring, std::move(r), trc("Delete vertex"));
+    return new SetRingCommand(draft, ring, std::move(r), FieldCommands::tr("Delete vertex"));
 }
 
 QUndoCommand* translateRingCommand(FieldDraft* draft, RingRef ring, Point2 delta_m)
@@ -123,14 +125,14 @@ QUndoCommand* translateRingCommand(FieldDraft* draft, RingRef ring, Point2 delta
     Ring r = draft->ring(ring);
     for (Point2& p : r)
         p = p + delta_m;
-    return new SetRingCommand(draft, ring, std::move(r), ring.isBoundary() ? trc("Move boundary") : trc("Move obstacle"));
+    return new SetRingCommand(draft, ring, std::move(r), ring.isBoundary() ? FieldCommands::tr("Move boundary") : FieldCommands::tr("Move obstacle"));
 }
 
 QUndoCommand* drawBoundaryCommand(FieldDraft* draft, Ring ring)
 {
     if (ring.size() < 3)
         return nullptr;
-    return new SetRingCommand(draft, RingRef::boundary(), std::move(ring), trc("Draw boundary"));
+    return new SetRingCommand(draft, RingRef::boundary(), std::move(ring), FieldCommands::tr("Draw boundary"));
 }
 
 } // namespace parkbot::ui::tools

@@ -69,6 +69,11 @@ ProblemsPanel::ProblemsPanel(FieldEditorController* controller, QWidget* parent)
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setToolTip(tr("Problems of the field, checked on every change. Click one to show it on the map."));
     layout->addWidget(table_, 1);
+    emptyNote_ = new QLabel(this);
+    emptyNote_->setObjectName(QStringLiteral("problemsEmptyNote"));
+    emptyNote_->setWordWrap(true);
+    emptyNote_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    layout->addWidget(emptyNote_, 1);
 
     connect(table_, &QTableView::clicked, this, &ProblemsPanel::activate);
     connect(table_, &QTableView::activated, this, &ProblemsPanel::activate);
@@ -97,6 +102,12 @@ void ProblemsPanel::updateSummary()
     if (others > 0)
         text += QLatin1Char(' ') + tr("%n warning(s) or note(s).", nullptr, others);
     summary_->setText(text);
+
+    const bool listed = !draft->problems().empty();
+    table_->setVisible(listed);
+    emptyNote_->setVisible(!listed);
+    // A field with no boundary yet is itself a problem ("no boundary"), so no rows means valid.
+    emptyNote_->setText(tr("No problems: every check passes. Each edit is checked again; a problem would be listed here and marked on the map."));
 }
 
 void ProblemsPanel::activate(const QModelIndex& index)

@@ -49,6 +49,7 @@ struct RobotSnapshot {
     double battery_pct = -1; ///< -1 unknown
     double battery_V = 0;
     // NAV_CONTROLLER_OUTPUT / MISSION_CURRENT
+    bool hasCrossTrack = false; ///< a NAV_CONTROLLER_OUTPUT has come (else crossTrack_m means nothing)
     double crossTrack_m = 0;
     int missionSeq = 0, missionTotal = 0;
     // Link (MavlinkLink statistics; RADIO_STATUS when a radio sends it)
