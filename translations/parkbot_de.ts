@@ -2934,10 +2934,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>GNSS-Fix</translation>
     </message>
     <message>
-        <source>━ fix type (thick step, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
-        <translation>━ Fix-Typ (dicke Stufe, links) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontale Genauigkeit (gestrichelt, rechts, Meter, logarithmisch)</translation>
-    </message>
-    <message>
         <source>Distance from the planned lane; click to go to that time</source>
         <translation>Abstand von der geplanten Bahn; klicken, um zu diesem Zeitpunkt zu gehen</translation>
     </message>
@@ -3060,6 +3056,20 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>loss %1 %</source>
         <translation>Verlust %1 %</translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <comment>RTK fixed, on the fix chart&apos;s axis</comment>
+        <translation>Fixed</translation>
+    </message>
+    <message>
+        <source>float</source>
+        <comment>RTK float, on the fix chart&apos;s axis</comment>
+        <translation>Float</translation>
+    </message>
+    <message>
+        <source>━ fix type (thick step, left; fixed and float: RTK) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
+        <translation>━ Fix-Typ (dicke Stufe, links; Fixed und Float: RTK) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontale Genauigkeit (gestrichelt, rechts, Meter, logarithmisch)</translation>
     </message>
 </context>
 <context>

@@ -2934,10 +2934,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>Fix GNSS</translation>
     </message>
     <message>
-        <source>━ fix type (thick step, left) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
-        <translation>━ tipo de fix (escalón grueso, izquierda) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; precisión horizontal (discontinua, derecha, metros, logarítmica)</translation>
-    </message>
-    <message>
         <source>Distance from the planned lane; click to go to that time</source>
         <translation>Distancia al carril planificado; haga clic para ir a ese momento</translation>
     </message>
@@ -3060,6 +3056,20 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>loss %1 %</source>
         <translation>pérdida %1 %</translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <comment>RTK fixed, on the fix chart&apos;s axis</comment>
+        <translation>fixed</translation>
+    </message>
+    <message>
+        <source>float</source>
+        <comment>RTK float, on the fix chart&apos;s axis</comment>
+        <translation>float</translation>
+    </message>
+    <message>
+        <source>━ fix type (thick step, left; fixed and float: RTK) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; horizontal accuracy (dashed, right, metres, logarithmic)</source>
+        <translation>━ tipo de fix (escalón grueso, izquierda; fixed y float: RTK) &amp;nbsp; &lt;span style=&apos;color:#1565c0&apos;&gt;╍╍&lt;/span&gt; precisión horizontal (discontinua, derecha, metros, logarítmica)</translation>
     </message>
 </context>
 <context>

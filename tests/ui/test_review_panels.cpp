@@ -282,7 +282,7 @@ void TestReviewPanels::plotsHaveTheTrialsSeries()
     auto* levels = qobject_cast<QCategoryAxis*>(panel.series(QStringLiteral("fixLevel"))->attachedAxes().back());
     QVERIFY(levels);
     QCOMPARE(levels->categoriesLabels(), (QStringList{QStringLiteral("none"), QStringLiteral("single"), QStringLiteral("DGPS"),
-                                                      QStringLiteral("RTK float"), QStringLiteral("RTK fixed")}));
+                                                      QStringLiteral("float"), QStringLiteral("fixed")}));
     QCOMPARE(panel.series(QStringLiteral("hAcc"))->count(), kPosesA);
     QCOMPARE(panel.series(QStringLiteral("hAcc"))->at(kPosesA - 1).y(), 0.014);
     QCOMPARE(panel.series(QStringLiteral("crossTrack"))->count(), kPosesA);
@@ -340,6 +340,10 @@ void TestReviewPanels::cursorFollowsTheReplayTime()
     QVERIFY(panel.chartView(ReviewPlotsPanel::Chart::Speed)->cursorLine()->line().x1() > x0 + 50);
     panel.setCursorTime(kT0 - 5'000'000); // before the trial: no line
     QVERIFY(!panel.chartView(ReviewPlotsPanel::Chart::Speed)->cursorLine()->isVisible());
+    // The time axis labels as many ticks as its width holds (a narrow dock once ran "0 s13 25 38").
+    QCOMPARE(panel.chartView(ReviewPlotsPanel::Chart::Speed)->timeAxis()->tickCount(), 7);
+    panel.resize(300, 1300);
+    QTRY_COMPARE(panel.chartView(ReviewPlotsPanel::Chart::Speed)->timeAxis()->tickCount(), 3);
 }
 
 void TestReviewPanels::clickOnPTrashAsksForThatTime()

@@ -79,6 +79,9 @@ void ReviewChartView::layoutPlotArea()
     const QRectF r(kLeftMargin_px, kTopMargin_px, std::max(10, width() - kLeftMargin_px - kRightMargin_px),
                    std::max(10, height() - kTopMargin_px - kBottomMargin_px));
     chart()->setPlotArea(r);
+    // A time label ("120 s") needs about 55 px: fewer ticks on a narrow plot than labels that
+    // run into each other.
+    timeAxis_->setTickCount(std::clamp(static_cast<int>(r.width() / 55.0) + 1, 3, 7));
 }
 
 void ReviewChartView::resizeEvent(QResizeEvent* event)

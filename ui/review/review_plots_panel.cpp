@@ -171,8 +171,15 @@ void ReviewPlotsPanel::buildCharts()
     ChartParts fix = makeChart(Chart::Fix, QStringLiteral("fixChart"), tr("GNSS fix type and horizontal accuracy; click to go to that time"));
     auto* levels = new QCategoryAxis;
     levels->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
-    for (int l = 0; l <= 4; ++l)
-        levels->append(fixLevelName(static_cast<FixLevel>(l)), l);
+    // The axis keeps ~50 px for a level's name and elides longer ones ("RTK fi..."): RTK's two
+    // levels go by their short names there, and the key says they are RTK's.
+    for (int l = 0; l <= 4; ++l) {
+        const auto level = static_cast<FixLevel>(l);
+        levels->append(level == FixLevel::Fixed ? tr("fixed", "RTK fixed, on the fix chart's axis")
+                       : level == FixLevel::Float ? tr("float", "RTK float, on the fix chart's axis")
+                                                  : fixLevelName(level),
+                       l);
+    }
     levels->setRange(-0.3, 4.3);
     styleAxis(levels, font());
     fix.chart->addAxis(levels, Qt::AlignLeft);
@@ -185,7 +192,7 @@ void ReviewPlotsPanel::buildCharts()
     fix.chart->addAxis(accuracyAxis_, Qt::AlignRight);
     addSeries(fix, line(QPen(Qt::black, 3.0)), QStringLiteral("fixLevel"), levels);
     addSeries(fix, line(QPen(kBlue, 2.0, Qt::DashLine)), QStringLiteral("hAcc"), accuracyAxis_);
-    fix.key->setText(key(tr("GNSS fix"), tr("\u2501 fix type (thick step, left) &nbsp; <span style='color:#1565c0'>\u254d\u254d</span> horizontal "
+    fix.key->setText(key(tr("GNSS fix"), tr("\u2501 fix type (thick step, left; fixed and float: RTK) &nbsp; <span style='color:#1565c0'>\u254d\u254d</span> horizontal "
                                            "accuracy (dashed, right, metres, logarithmic)")));
 
     // Cross-track error.
