@@ -326,8 +326,9 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
         if (const auto rule = perception::parseRuleStatusText(text.toStdString())) {
             robotRule_ = rule;
             // The camera panel judges frames and fires triggers by the robot's own rule (a learned
-            // model's card threshold, not the paper's 0.5), else its verdicts and the robot's part.
-            // The robot names it at boot and again at arming: only a change restarts the chart.
+            // model's card threshold, not the paper's 0.5), or its TRASH captions and triggers are
+            // not the robot's. The robot names it at boot and again at arming: only a change
+            // restarts the chart.
             const perception::DecisionParameters& shown = camera_->decisionParameters();
             if (shown.frameThreshold != rule->frameThreshold || shown.triggerAbove != rule->triggerAbove ||
                 shown.window != rule->window) {

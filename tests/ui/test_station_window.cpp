@@ -61,6 +61,26 @@ private:
         o.databasePath = dir_.filePath(QStringLiteral("records.sqlite"));
         return o;
     }
+    /// parkbot-station --demo at 20x recording into DB_NAME in the test's folder.
+    station::StationOptions demoOptions(const QString& dbName) const
+    {
+        station::StationOptions o = options();
+        o.databasePath = dir_.filePath(dbName);
+        o.demo = true;
+        o.demoSpeedUp = 20;
+        return o;
+    }
+    /// The one trial an e-stopped demo recorded: its row (thresholds, outcome) and counts.
+    static std::pair<records::TrialRow, records::TrialCounts> onlyTrial(const QString& dbPath)
+    {
+        records::SqliteStoreOptions readOnly;
+        readOnly.readOnly = true;
+        records::SqliteTrialStore store(dbPath.toStdString(), readOnly);
+        const auto trials = store.listTrials({});
+        if (trials.size() != 1)
+            return {};
+        return {store.trial(trials.front().id).value_or(records::TrialRow{}), store.counts(trials.front().id)};
+    }
 };
 
 void TestStationWindow::initTestCase()
@@ -246,10 +266,7 @@ void TestStationWindow::stationHelpListsTheOptions()
 // run is a trial in the records database with its streams.
 void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
 {
-    station::StationOptions o = options();
-    o.databasePath = dir_.filePath(QStringLiteral("demo.sqlite"));
-    o.demo = true;
-    o.demoSpeedUp = 20;
+    const station::StationOptions o = demoOptions(QStringLiteral("demo.sqlite"));
     station::Station s(o);
     QVERIFY(s.start());
     QVERIFY(QTest::qWaitForWindowExposed(s.window()));
@@ -266,31 +283,22 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QVERIFY(ended.wait(15000));
     QCOMPARE(ended.first().at(1).toString(), QStringLiteral("e-stopped"));
 
-    records::SqliteStoreOptions readOnly;
-    readOnly.readOnly = true;
-    records::SqliteTrialStore store(o.databasePath.toStdString(), readOnly);
-    const auto trials = store.listTrials({});
-    QCOMPARE(trials.size(), std::size_t(1));
-    QCOMPARE(trials.front().outcome, std::string("e-stopped"));
-    const auto counts = store.counts(trials.front().id);
+    const auto [row, counts] = onlyTrial(o.databasePath);
+    QVERIFY2(row.id > 0, "not exactly one trial recorded");
+    QCOMPARE(row.outcome, std::string("e-stopped"));
     QVERIFY(counts.poses > 10);
     QVERIFY(counts.classifications > 100);
     QVERIFY(counts.frames > 100);
     // The rule the robot reported is the one recorded: the shipped model's card threshold, not 0.5.
-    const auto row = store.trial(trials.front().id);
-    QVERIFY(row.has_value());
-    const QJsonObject thresholds = QJsonDocument::fromJson(QByteArray::fromStdString(row->thresholdsJson)).object();
-    QVERIFY2(thresholds.value(QStringLiteral("frame_p")).toDouble() > 0.5, row->thresholdsJson.c_str());
+    const QJsonObject thresholds = QJsonDocument::fromJson(QByteArray::fromStdString(row.thresholdsJson)).object();
+    QVERIFY2(thresholds.value(QStringLiteral("frame_p")).toDouble() > 0.5, row.thresholdsJson.c_str());
 }
 
 // Regression: the live camera panel kept the paper's 0.5 after the robot had named its rule (the
 // default model's card threshold), so its TRASH captions and its triggers were not the robot's.
 void TestStationWindow::regressionLiveCameraJudgesByTheRobotsRule()
 {
-    station::StationOptions o = options();
-    o.databasePath = dir_.filePath(QStringLiteral("rule.sqlite"));
-    o.demo = true;
-    o.demoSpeedUp = 20;
+    const station::StationOptions o = demoOptions(QStringLiteral("rule.sqlite"));
     station::Station s(o);
     QVERIFY(s.start());
     ui::livemap::CameraPanel* camera = s.live()->cameraPanel();
@@ -299,16 +307,11 @@ void TestStationWindow::regressionLiveCameraJudgesByTheRobotsRule()
     QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
     QVERIFY(ended.wait(15000));
 
-    records::SqliteStoreOptions readOnly;
-    readOnly.readOnly = true;
-    records::SqliteTrialStore store(o.databasePath.toStdString(), readOnly);
-    const auto trials = store.listTrials({});
-    QCOMPARE(trials.size(), std::size_t(1));
-    const auto row = store.trial(trials.front().id);
-    QVERIFY(row.has_value());
-    const QJsonObject recorded = QJsonDocument::fromJson(QByteArray::fromStdString(row->thresholdsJson)).object();
+    const auto [row, counts] = onlyTrial(o.databasePath);
+    QVERIFY2(row.id > 0, "not exactly one trial recorded");
+    const QJsonObject recorded = QJsonDocument::fromJson(QByteArray::fromStdString(row.thresholdsJson)).object();
     const double robotFrameP = recorded.value(QStringLiteral("frame_p")).toDouble();
-    QVERIFY2(robotFrameP > 0.5, row->thresholdsJson.c_str()); // the learned default's, so 0.5 cannot pass
+    QVERIFY2(robotFrameP > 0.5, row.thresholdsJson.c_str()); // the learned default's, so 0.5 cannot pass
     QCOMPARE(camera->decisionParameters().frameThreshold, robotFrameP);
     QCOMPARE(camera->decisionParameters().triggerAbove, recorded.value(QStringLiteral("moving_average")).toDouble());
     QCOMPARE(camera->decisionParameters().window, recorded.value(QStringLiteral("window")).toInt());
