@@ -1449,6 +1449,42 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>%1
 %2 · %3</translation>
     </message>
+    <message>
+        <source>idle</source>
+        <translation>untätig</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>scharf</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>pausiert</translation>
+    </message>
+    <message>
+        <source>picking</source>
+        <translation>sammelt auf</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>per Not-Halt gestoppt</translation>
+    </message>
+    <message>
+        <source>state %1</source>
+        <translation>Zustand %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>

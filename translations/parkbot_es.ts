@@ -1449,6 +1449,42 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>%1
 %2 · %3</translation>
     </message>
+    <message>
+        <source>idle</source>
+        <translation>inactivo</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>armado</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en marcha</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>en pausa</translation>
+    </message>
+    <message>
+        <source>picking</source>
+        <translation>recogiendo</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>en espera</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>detenido por emergencia</translation>
+    </message>
+    <message>
+        <source>state %1</source>
+        <translation>estado %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>

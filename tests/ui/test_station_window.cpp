@@ -7,8 +7,10 @@
 #include "parkbot/comms/station/live_station.hpp"
 #include "parkbot/comms/station/readiness.hpp"
 #include "parkbot/comms/station/run_controller.hpp"
+#include "parkbot/mission/mission_state_machine.hpp"
 #include "parkbot/records/sqlite_trial_store.hpp"
 #include "parkbot/ui/live/readiness_bar.hpp"
+#include "parkbot/ui/live/status_panel.hpp"
 #include "parkbot/ui/livemap/camera_panel.hpp"
 #include "parkbot/ui/map/background_factory.hpp"
 #include "parkbot/ui/livemap/robot_layer.hpp"
@@ -246,6 +248,8 @@ void TestStationWindow::germanInterface()
         QVERIFY(editor->newField());
         QVERIFY(editor->renameField(QStringLiteral("Wiese")));
         QCOMPARE(editor->undoAction()->text(), QStringLiteral("Feld umbenennen &rückgängig machen"));
+        // The mission row's word, which came straight from the core's English.
+        QCOMPARE(ui::live::StatusPanel::missionStateText(int(mission::MissionState::Running)), QStringLiteral("läuft"));
     }
     QCoreApplication::removeTranslator(&german);
 }

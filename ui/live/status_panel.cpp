@@ -90,6 +90,22 @@ QString StatusPanel::fixName(int fixType)
     }
 }
 
+QString StatusPanel::missionStateText(int missionState)
+{
+    using mission::MissionState;
+    switch (static_cast<MissionState>(missionState)) {
+    case MissionState::Idle: return tr("idle");
+    case MissionState::Armed: return tr("armed");
+    case MissionState::Running: return tr("running");
+    case MissionState::Paused: return tr("paused");
+    case MissionState::Picking: return tr("picking");
+    case MissionState::Done: return tr("done");
+    case MissionState::Holding: return tr("holding");
+    case MissionState::EStopped: return tr("e-stopped");
+    }
+    return tr("state %1").arg(missionState); // a newer robot's state this station does not know
+}
+
 QString StatusPanel::valueText(const QString& field) const
 {
     if (field == QLatin1String("satellites"))
@@ -120,7 +136,7 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
 
     const auto set = [this](const char* key, const QString& text) { setSteadyText(values_.value(QLatin1String(key)), text); };
     set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
-                                   : QString::fromStdString(mission::missionStateName(static_cast<mission::MissionState>(s.missionState))) +
+                                   : missionStateText(s.missionState) +
                                          (s.armed ? tr(" (armed)") : QString()));
     set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
     set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));

@@ -23,6 +23,9 @@ public:
     QString valueText(const QString& field) const;
     /// The fix badge's words for GPS_RAW_INT fix_type (e.g. 6 -> "RTK FIXED").
     static QString fixName(int fixType);
+    /// The mission row's word for a HEARTBEAT custom_mode (mission::MissionState), translated
+    /// (the core's missionStateName is the protocol's English, for logs and records).
+    static QString missionStateText(int missionState);
 
 public slots:
     void setSnapshot(const parkbot::comms::station::RobotSnapshot& s);
