@@ -2882,30 +2882,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>%1 h %2 min %3 s</translation>
     </message>
     <message>
-        <source>recording</source>
-        <translation>wird aufgezeichnet</translation>
-    </message>
-    <message>
-        <source>completed</source>
-        <translation>abgeschlossen</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abgebrochen</translation>
-    </message>
-    <message>
-        <source>e-stopped</source>
-        <translation>per Not-Halt gestoppt</translation>
-    </message>
-    <message>
-        <source>failed</source>
-        <translation>fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
-    <message>
         <source>No ground truth: enter the operator&apos;s count below.</source>
         <translation>Keine Ground Truth: unten die Zählung des Bedieners eingeben.</translation>
     </message>

@@ -2882,30 +2882,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>%1 h %2 min %3 s</translation>
     </message>
     <message>
-        <source>recording</source>
-        <translation>registrando</translation>
-    </message>
-    <message>
-        <source>completed</source>
-        <translation>completado</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abortado</translation>
-    </message>
-    <message>
-        <source>e-stopped</source>
-        <translation>detenido por emergencia</translation>
-    </message>
-    <message>
-        <source>failed</source>
-        <translation>fallido</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>interrumpido</translation>
-    </message>
-    <message>
         <source>No ground truth: enter the operator&apos;s count below.</source>
         <translation>Sin verdad de terreno: introduzca abajo el recuento del operador.</translation>
     </message>

@@ -329,9 +329,7 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
             // model's card threshold, not the paper's 0.5), or its TRASH captions and triggers are
             // not the robot's. The robot names it at boot and again at arming: only a change
             // restarts the chart.
-            const perception::DecisionParameters& shown = camera_->decisionParameters();
-            if (shown.frameThreshold != rule->frameThreshold || shown.triggerAbove != rule->triggerAbove ||
-                shown.window != rule->window) {
+            if (camera_->decisionParameters() != *rule) {
                 try {
                     camera_->setDecisionParameters(*rule);
                 } catch (const Error& e) {

@@ -5,6 +5,7 @@
 #include "parkbot/ui/map/polyline_lod.hpp"
 #include "parkbot/ui/review/review_compare_markers.hpp"
 #include "parkbot/ui/review/review_figures.hpp"
+#include "parkbot/ui/review/trials_table_model.hpp"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -259,7 +260,7 @@ void CompareTrialsWidget::fillTable(const Loaded& a, const Loaded& b)
     words(QStringLiteral("trial"), QString::number(ids_[0]), QString::number(ids_[1]));
     words(QStringLiteral("field"), QString::fromStdString(a.trial.fieldName), QString::fromStdString(b.trial.fieldName));
     words(QStringLiteral("robot"), QString::fromStdString(a.trial.robotName), QString::fromStdString(b.trial.robotName));
-    words(QStringLiteral("outcome"), outcomeWord(a.trial.outcome), outcomeWord(b.trial.outcome));
+    words(QStringLiteral("outcome"), TrialsTableModel::outcomeText(a.trial.outcome), TrialsTableModel::outcomeText(b.trial.outcome));
     words(QStringLiteral("started"), QString::fromStdString(a.trial.startedUtc), QString::fromStdString(b.trial.startedUtc));
     const auto seconds = [&](const QString& key, const std::optional<double> va, const std::optional<double> vb) {
         set(key, durationText(va), durationText(vb), va && vb ? signedNumber(*vb - *va, 1, tr(" s")) : kDash);

@@ -136,23 +136,6 @@ QString durationText(const std::optional<double>& seconds)
     return ReviewFiguresText::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QLatin1Char('0')).arg(static_cast<int>(rest), 2, 10, QLatin1Char('0'));
 }
 
-QString outcomeWord(const std::string& outcome)
-{
-    if (outcome.empty())
-        return ReviewFiguresText::tr("recording");
-    if (outcome == "completed")
-        return ReviewFiguresText::tr("completed");
-    if (outcome == "aborted")
-        return ReviewFiguresText::tr("aborted");
-    if (outcome == "e-stopped")
-        return ReviewFiguresText::tr("e-stopped");
-    if (outcome == "failed")
-        return ReviewFiguresText::tr("failed");
-    if (outcome == "interrupted")
-        return ReviewFiguresText::tr("interrupted");
-    return QString::fromStdString(outcome);
-}
-
 QString figuresSourceText(FiguresSource source)
 {
     switch (source) {

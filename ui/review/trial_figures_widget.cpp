@@ -1,6 +1,7 @@
 #include "parkbot/ui/review/trial_figures_widget.hpp"
 
 #include "parkbot/ui/review/review_figures.hpp"
+#include "parkbot/ui/review/trials_table_model.hpp"
 #include "parkbot/ui/review/review_truth_editor.hpp"
 
 #include "parkbot/ui/scaled_font.hpp"
@@ -233,7 +234,7 @@ void TrialFiguresWidget::showTrial(const records::TrialStore& store, qint64 tria
     std::sort(pickupTimes_.begin(), pickupTimes_.end());
 
     const auto text = [](const std::string& s) { return s.empty() ? QStringLiteral("\u2013") : QString::fromStdString(s); };
-    QString outcome = outcomeWord(trial->outcome);
+    QString outcome = TrialsTableModel::outcomeText(trial->outcome);
     if (!trial->error.empty())
         outcome += QStringLiteral(": ") + QString::fromStdString(trial->error);
     facts_.value(QStringLiteral("outcome"))->setText(outcome);

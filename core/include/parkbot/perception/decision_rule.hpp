@@ -17,6 +17,7 @@ struct DecisionParameters {
     int window = 10;             ///< frames in the moving average
     double triggerAbove = 0.9;   ///< moving average above which a pickup starts
     double cooldown_s = 3.0;     ///< no new trigger this long after one
+    bool operator==(const DecisionParameters&) const = default;
 };
 
 struct FrameDecision {

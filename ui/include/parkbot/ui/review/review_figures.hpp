@@ -41,8 +41,6 @@ QString fractionText(int n, int d);
 QString percentText(const std::optional<double>& ratio);
 /// "1 h 02 min 05 s", "4 min 07.3 s", "12.4 s"; "–" for nullopt.
 QString durationText(const std::optional<double>& seconds);
-/// The outcome's translated word ("completed", "interrupted", ...; "recording" when empty).
-QString outcomeWord(const std::string& outcome);
 /// "Simulation truth / recorded", "Operator's count", "No ground truth" (translated).
 QString figuresSourceText(FiguresSource source);
 
