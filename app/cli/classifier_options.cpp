@@ -1,5 +1,7 @@
 #include "classifier_options.hpp"
 
+#include "cli_support.hpp"
+
 #include "parkbot/core/error.hpp"
 #include "parkbot/perception/onnx_classifier.hpp"
 
@@ -27,7 +29,7 @@ std::optional<BuiltClassifier> buildClassifier(const QCommandLineParser& parser,
         bool okGrid = false, okCrop = true;
         t.grid = parts[0].toInt(&okGrid);
         if (parts.size() == 2)
-            t.crop = parts[1].toDouble(&okCrop);
+            t.crop = toFiniteDouble(parts[1], &okCrop);
         if (parts.size() > 2 || !okGrid || !okCrop || t.grid < 0 || t.grid > 8 || !(t.crop > 0.05 && t.crop < 1.0)) {
             *error = QStringLiteral("--tiling: '%1' is not GRID[:CROP] (GRID 0..8, CROP in (0.05, 1))")
                          .arg(parser.value(o.tiling));

@@ -2,10 +2,14 @@
 
 #include "parkbot/geo/local_frame.hpp"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QTextStream>
 
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace parkbot::cli {
 
@@ -81,13 +85,47 @@ std::optional<GeoPoint> parseLatLon(const QString& text, QString* error)
     bool okLat = false;
     bool okLon = false;
     if (parts.size() == 2) {
-        const double lat = parts[0].trimmed().toDouble(&okLat);
-        const double lon = parts[1].trimmed().toDouble(&okLon);
+        const double lat = toFiniteDouble(parts[0].trimmed(), &okLat);
+        const double lon = toFiniteDouble(parts[1].trimmed(), &okLon);
         if (okLat && okLon && isValidLatLon(lat, lon))
             return GeoPoint{lat, lon, 0.0};
     }
     *error = QStringLiteral("'%1' is not LAT,LON in degrees (latitude -90..90, longitude -180..180)").arg(text);
     return std::nullopt;
+}
+
+namespace {
+/// A path's identity: the file it resolves to once links are followed (the absolute, cleaned
+/// path for one that does not exist yet).
+QString fileIdentity(const QString& path)
+{
+    const QFileInfo info(path);
+    const QString canonical = info.canonicalFilePath();
+    return canonical.isEmpty() ? QDir::cleanPath(info.absoluteFilePath()) : canonical;
+}
+} // namespace
+
+double toFiniteDouble(const QString& text, bool* ok)
+{
+    const double v = text.toDouble(ok);
+    if (!std::isfinite(v))
+        *ok = false;
+    return v;
+}
+
+QString clashingOutput(const QString& input, std::initializer_list<std::pair<QString, QString>> outputs)
+{
+    std::vector<std::pair<QString, QString>> seen{{QStringLiteral("the input"), fileIdentity(input)}};
+    for (const auto& [option, path] : outputs) {
+        if (path.isEmpty())
+            continue;
+        const QString id = fileIdentity(path);
+        for (const auto& [what, other] : seen)
+            if (id == other)
+                return QStringLiteral("%1 '%2' is %3 (%4): refusing to write over it").arg(option, path, what, other);
+        seen.emplace_back(option, id);
+    }
+    return {};
 }
 
 } // namespace parkbot::cli

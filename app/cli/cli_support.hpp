@@ -44,6 +44,15 @@ struct Subcommand {
 /// subcommand (kExitUsage) or --help (kExitOk), and fails for an unknown one.
 int dispatchSubcommand(const QString& group, const QStringList& args, std::initializer_list<Subcommand> subcommands);
 
+/// QString::toDouble, except that "nan" and "inf" (which it reads as numbers) set *ok false: an
+/// option range check such as v <= 0 would let NaN through.
+double toFiniteDouble(const QString& text, bool* ok);
+
+/// The first of outputs (option name, path; unset ones empty) that names the same file as the
+/// input or as an earlier output: a message for fail(), empty when they are all distinct. An
+/// output written over its own input would destroy what is being read.
+QString clashingOutput(const QString& input, std::initializer_list<std::pair<QString, QString>> outputs);
+
 /// "LAT,LON" in degrees -> GeoPoint; nullopt (with message) when malformed or out of range.
 std::optional<GeoPoint> parseLatLon(const QString& text, QString* error);
 

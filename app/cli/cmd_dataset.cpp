@@ -101,9 +101,9 @@ int build(const QStringList& args)
     if (o.sampler.maxSide_px < o.sampler.minSide_px)
         return fail(command, QStringLiteral("--max-side %1 is below --min-side %2").arg(o.sampler.maxSide_px).arg(o.sampler.minSide_px),
                     kExitUsage);
-    const double val = parser.value(valShare).toDouble(&ok);
+    const double val = toFiniteDouble(parser.value(valShare), &ok);
     bool okTest = false;
-    const double test = parser.value(testShare).toDouble(&okTest);
+    const double test = toFiniteDouble(parser.value(testShare), &okTest);
     if (!ok || !okTest || val < 0 || test < 0 || val + test >= 1)
         return fail(command, QStringLiteral("--val-share and --test-share must be numbers >= 0 with a sum below 1"), kExitUsage);
     if (parser.isSet(valShare) || parser.isSet(testShare)) { // else the library's exact defaults

@@ -120,10 +120,10 @@ int datasetCapture(const QStringList& args)
         if (!ok || everyN < 1 || everyN > 100)
             return fail(command, QStringLiteral("--every '%1': expected an integer in 1..100").arg(parser.value(every)), kExitUsage);
     }
-    const double seconds_s = parser.value(seconds).toDouble(&ok);
+    const double seconds_s = toFiniteDouble(parser.value(seconds), &ok);
     if (!ok || seconds_s < 0 || seconds_s > 86400)
         return fail(command, QStringLiteral("--seconds '%1': expected 0..86400").arg(parser.value(seconds)), kExitUsage);
-    const double wait_s = parser.value(robotWait).toDouble(&ok);
+    const double wait_s = toFiniteDouble(parser.value(robotWait), &ok);
     if (!ok || wait_s <= 0 || wait_s > 3600)
         return fail(command, QStringLiteral("--robot-wait '%1': expected a number of seconds above 0").arg(parser.value(robotWait)),
                     kExitUsage);
@@ -277,11 +277,11 @@ int datasetSplit(const QStringList& args)
     o.seed = parser.value(seed).toULongLong(&ok);
     if (!ok)
         return fail(command, QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)), kExitUsage);
-    o.block_s = parser.value(block).toDouble(&ok);
-    o.guard_s = parser.value(guard).toDouble(&ok2);
+    o.block_s = toFiniteDouble(parser.value(block), &ok);
+    o.guard_s = toFiniteDouble(parser.value(guard), &ok2);
     if (!ok || !ok2 || !(o.block_s > 0) || !(o.guard_s >= 0) || 2 * o.guard_s >= o.block_s)
         return fail(command, QStringLiteral("--block-s must be above 0 and more than twice --guard-s"), kExitUsage);
-    const double val = parser.value(valShare).toDouble(&ok), test = parser.value(testShare).toDouble(&ok3);
+    const double val = toFiniteDouble(parser.value(valShare), &ok), test = toFiniteDouble(parser.value(testShare), &ok3);
     if (!ok || !ok3 || val <= 0 || test <= 0 || val + test >= 1)
         return fail(command, QStringLiteral("--val-share and --test-share must be numbers above 0 with a sum below 1"), kExitUsage);
     o.fractions.val = val;

@@ -128,7 +128,7 @@ int evaluateCommand(const QStringList& args)
     double cut = built->threshold;
     if (parser.isSet(threshold)) {
         bool ok = false;
-        cut = parser.value(threshold).toDouble(&ok);
+        cut = toFiniteDouble(parser.value(threshold), &ok);
         if (!ok || !(cut > 0.0 && cut <= 1.0))
             return fail(command, QStringLiteral("--threshold: '%1' is not a probability in (0, 1]").arg(parser.value(threshold)),
                         kExitUsage);

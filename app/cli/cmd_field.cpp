@@ -145,6 +145,9 @@ int convert(const QStringList& args)
         return code;
     if (parser.positionalArguments().size() != 2)
         return fail(command, QStringLiteral("expected FIELD and OUT (see --help)"), kExitUsage);
+    const QString clash = clashingOutput(parser.positionalArguments()[0], {{QStringLiteral("OUT"), parser.positionalArguments()[1]}});
+    if (!clash.isEmpty())
+        return fail(command, clash, kExitUsage);
     Loaded loaded;
     if (!loadFromArgs(parser, origin, command, parser.positionalArguments()[0], loaded, &code))
         return code;

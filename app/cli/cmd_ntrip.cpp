@@ -81,7 +81,7 @@ int ntrip(const QStringList& args)
         return fail(command, QStringLiteral("expected one URL (see --help)"), kExitUsage);
     const QString url = parser.positionalArguments()[0];
     bool ok = false;
-    const double durationS = parser.value(seconds).toDouble(&ok);
+    const double durationS = toFiniteDouble(parser.value(seconds), &ok);
     if (!ok || durationS <= 0 || durationS > 7 * 86400)
         return fail(command, QStringLiteral("--seconds '%1': expected a positive number of seconds").arg(parser.value(seconds)), kExitUsage);
     const int ntripVersion = parser.value(version).toInt(&ok);

@@ -15,6 +15,8 @@
 #include <QJsonDocument>
 #include <QTextStream>
 
+#include <cmath>
+
 namespace parkbot::cli {
 namespace {
 
@@ -30,7 +32,7 @@ QJsonObject reportJson(const PlanReport& r)
 bool parseDouble(const QString& text, double& out)
 {
     bool ok = false;
-    out = text.toDouble(&ok);
+    out = toFiniteDouble(text, &ok);
     return ok && std::isfinite(out);
 }
 
@@ -87,6 +89,11 @@ int planCommand(const QStringList& args)
     if (parser.positionalArguments().size() != 1)
         return fail(command, QStringLiteral("expected one FIELD file (see --help)"), kExitUsage);
     const QString file = parser.positionalArguments()[0];
+    const QString clash = clashingOutput(file, {{QStringLiteral("--out"), parser.value(out)},
+                                                {QStringLiteral("--qgc-plan"), parser.value(qgcPlan)},
+                                                {QStringLiteral("--png"), parser.value(png)}});
+    if (!clash.isEmpty())
+        return fail(command, clash, kExitUsage);
 
     planning::PlannerParams params;
     if (!parseDouble(parser.value(cell), params.cell_m))
@@ -101,8 +108,9 @@ int planCommand(const QStringList& args)
                     kExitUsage);
     if (parser.value(angle) == QLatin1String("auto"))
         params.autoAngle = true;
-    else if (!parseDouble(parser.value(angle), params.angle_deg))
-        return fail(command, QStringLiteral("--angle: '%1' is not degrees or auto").arg(parser.value(angle)), kExitUsage);
+    else if (!parseDouble(parser.value(angle), params.angle_deg) || std::abs(params.angle_deg) > 360)
+        return fail(command, QStringLiteral("--angle: '%1' is not degrees (-360..360) or auto").arg(parser.value(angle)),
+                    kExitUsage);
     try {
         params.pattern = planning::patternFromName(parser.value(pattern).toStdString());
     } catch (const Error&) {

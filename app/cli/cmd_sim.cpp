@@ -50,10 +50,10 @@ int worldImage(const QStringList& args)
     if (!ok)
         return fail(command, QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)), kExitUsage);
     sim::WorldImageOptions options;
-    options.resolution_m = parser.value(resolution).toDouble(&ok);
+    options.resolution_m = toFiniteDouble(parser.value(resolution), &ok);
     if (!ok)
         return fail(command, QStringLiteral("--resolution: '%1' is not a number").arg(parser.value(resolution)), kExitUsage);
-    options.margin_m = parser.value(margin).toDouble(&ok);
+    options.margin_m = toFiniteDouble(parser.value(margin), &ok);
     if (!ok)
         return fail(command, QStringLiteral("--margin: '%1' is not a number").arg(parser.value(margin)), kExitUsage);
     // The image shows no items: none are placed (their positions never change the lawn).

@@ -49,7 +49,7 @@ int simTextures(const QStringList& args)
     options.maxTiles = parser.value(tiles).toInt(&ok);
     if (!ok || options.maxTiles < 8 || options.maxTiles > 1024)
         return fail(command, QStringLiteral("--tiles: '%1' is not a count of 8..1024").arg(parser.value(tiles)), kExitUsage);
-    options.texel_m = parser.value(texel).toDouble(&ok);
+    options.texel_m = toFiniteDouble(parser.value(texel), &ok);
     if (!ok || !(options.texel_m > 0.0005 && options.texel_m < 0.05))
         return fail(command, QStringLiteral("--texel: '%1' is not a size of 0.0005..0.05 m").arg(parser.value(texel)),
                     kExitUsage);

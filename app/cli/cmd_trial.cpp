@@ -228,19 +228,19 @@ int trialCommand(const QStringList& args)
     sim.seed = parser.value(seed).toULongLong(&ok);
     if (!ok)
         return fail(command, QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)), kExitUsage);
-    sim.speedUp = parser.value(speedUp).toDouble(&ok);
+    sim.speedUp = toFiniteDouble(parser.value(speedUp), &ok);
     if (!ok || sim.speedUp < 0)
         return fail(command, QStringLiteral("--speed-up: '%1' is not a factor >= 0").arg(parser.value(speedUp)), kExitUsage);
-    const double timeout_s = parser.value(timeout).toDouble(&ok);
+    const double timeout_s = toFiniteDouble(parser.value(timeout), &ok);
     if (!ok || timeout_s <= 0)
         return fail(command, QStringLiteral("--timeout: '%1' is not a positive number of seconds").arg(parser.value(timeout)),
                     kExitUsage);
-    const double robotWait_s = parser.value(robotWait).toDouble(&ok);
+    const double robotWait_s = toFiniteDouble(parser.value(robotWait), &ok);
     if (!ok || robotWait_s <= 0)
         return fail(command, QStringLiteral("--robot-wait: '%1' is not a positive number of seconds").arg(parser.value(robotWait)),
                     kExitUsage);
     if (parser.isSet(batteryDrain)) {
-        const double drain = parser.value(batteryDrain).toDouble(&ok);
+        const double drain = toFiniteDouble(parser.value(batteryDrain), &ok);
         if (!ok || drain < 0 || drain > 1000)
             return fail(command, QStringLiteral("--battery-drain: '%1' is not a percentage per hour from 0 to 1000")
                                      .arg(parser.value(batteryDrain)),
@@ -250,7 +250,7 @@ int trialCommand(const QStringList& args)
     if (parser.isSet(paperLocalizer))
         sim.extraArguments << QStringLiteral("--localizer") << QStringLiteral("paper");
     if (parser.isSet(cameraRate)) {
-        const double hz = parser.value(cameraRate).toDouble(&ok);
+        const double hz = toFiniteDouble(parser.value(cameraRate), &ok);
         if (!ok || hz < 1 || hz > 60)
             return fail(command, QStringLiteral("--camera-rate: '%1' is not a frame rate from 1 to 60").arg(parser.value(cameraRate)),
                         kExitUsage);

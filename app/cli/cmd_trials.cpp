@@ -31,14 +31,35 @@ QCommandLineOption databaseOption()
                               QStringLiteral("FILE"), defaultDatabasePath());
 }
 
-std::unique_ptr<records::SqliteTrialStore> openStore(const QString& path, bool create)
+std::unique_ptr<records::SqliteTrialStore> openStore(const QString& path, StoreAccess access)
 {
-    if (!create && !QFileInfo::exists(path))
-        throw Error("records database " + path.toStdString() + ": no such file (--db FILE names it)");
-    if (create)
-        QDir().mkpath(QFileInfo(path).absolutePath());
+    const QFileInfo info(path);
+    if (access != StoreAccess::Create) {
+        if (!info.exists())
+            throw Error("records database " + path.toStdString() + ": no such file (--db FILE names it)");
+        if (info.isDir())
+            throw Error("records database " + path.toStdString() + ": is a folder, not a file");
+        if (info.size() == 0)
+            throw Error("records database " + path.toStdString() + ": the file is empty, not a records database");
+    } else {
+        QDir().mkpath(info.absolutePath());
+    }
     records::SqliteStoreOptions o;
     o.synchronousFull = true;
+    if (access == StoreAccess::Read) {
+        // A reader never creates, migrates or converts the file; it opens it for writing only to
+        // mark the trials whose recorder has died as interrupted (what a writing store does when
+        // it opens), and only where the file is a writable WAL database already.
+        o.readOnly = true;
+        auto reader = std::make_unique<records::SqliteTrialStore>(path.toStdString(), o);
+        bool unfinished = false;
+        for (const records::TrialRow& t : reader->listTrials())
+            unfinished = unfinished || t.outcome.empty();
+        if (!unfinished || !info.isWritable() || reader->database().journalMode() != "wal")
+            return reader;
+        reader.reset();
+        o.readOnly = false;
+    }
     return std::make_unique<records::SqliteTrialStore>(path.toStdString(), o);
 }
 
@@ -94,8 +115,12 @@ int list(const QStringList& args)
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
         return code;
+    const QStringList outcomes{"completed", "aborted", "e-stopped", "failed", "interrupted", "recording"};
+    if (parser.isSet(outcome) && !outcomes.contains(parser.value(outcome)))
+        return fail(command, QStringLiteral("--outcome: '%1' is not one of %2").arg(parser.value(outcome), outcomes.join(", ")),
+                    kExitUsage);
     try {
-        const auto store = openStore(parser.value(db));
+        const auto store = openStore(parser.value(db), StoreAccess::Read);
         records::TrialFilter filter;
         filter.fieldName = parser.value(field).toStdString();
         filter.outcome = parser.value(outcome).toStdString();
@@ -141,7 +166,7 @@ int show(const QStringList& args)
     if (!id)
         return fail(command, error, kExitUsage);
     try {
-        const auto store = openStore(parser.value(db));
+        const auto store = openStore(parser.value(db), StoreAccess::Read);
         const auto t = store->trial(id);
         if (!t)
             return fail(command, QStringLiteral("no trial %1 in %2").arg(id).arg(parser.value(db)));
@@ -211,7 +236,7 @@ int removeTrial(const QStringList& args)
     if (!id)
         return fail(command, error, kExitUsage);
     try {
-        openStore(parser.value(db))->deleteTrial(id);
+        openStore(parser.value(db), StoreAccess::Write)->deleteTrial(id);
         progress(QStringLiteral("trial %1 deleted").arg(id));
         return kExitOk;
     } catch (const Error& e) {
@@ -237,7 +262,7 @@ int note(const QStringList& args)
     if (!id)
         return fail(command, error, kExitUsage);
     try {
-        openStore(parser.value(db))->setNote(id, parser.positionalArguments()[1].toStdString());
+        openStore(parser.value(db), StoreAccess::Write)->setNote(id, parser.positionalArguments()[1].toStdString());
         return kExitOk;
     } catch (const Error& e) {
         return fail(command, QString::fromUtf8(e.what()));

@@ -17,9 +17,15 @@ namespace parkbot::cli::trials {
 QString defaultDatabasePath();
 /// The --db option, defaulting to defaultDatabasePath().
 QCommandLineOption databaseOption();
-/// Opens an existing database (creating it only when create); a writing store, so trials that
-/// ended abruptly are found and marked interrupted. Throws parkbot::Error naming the file.
-std::unique_ptr<records::SqliteTrialStore> openStore(const QString& path, bool create = false);
+enum class StoreAccess {
+    Read,   ///< list, show, export: an existing current database, never created, migrated or converted
+    Write,  ///< delete, note: an existing database
+    Create, ///< import: created when missing
+};
+/// Opens the records database. A reading open still marks the trials whose recorder has died
+/// as interrupted (reopening for writing just for that) where the file is a writable WAL
+/// database; otherwise it writes nothing. Throws parkbot::Error naming the file.
+std::unique_ptr<records::SqliteTrialStore> openStore(const QString& path, StoreAccess access);
 /// A trial id from the command line, or 0 with a message in *error.
 records::TrialId parseTrialId(const QString& text, QString* error);
 

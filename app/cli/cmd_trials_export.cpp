@@ -41,7 +41,7 @@ int exportTrial(const QStringList& args)
     if (!parser.isSet(out))
         return fail(command, QStringLiteral("--out PATH is required"), kExitUsage);
     try {
-        const auto store = openStore(parser.value(db));
+        const auto store = openStore(parser.value(db), StoreAccess::Read);
         const std::string path = parser.value(out).toStdString();
         const records::ExportCounts c = fmt == "tlog"      ? records::exportTlog(*store, id, path)
                                         : fmt == "csv"     ? records::exportCsv(*store, id, path)
@@ -77,7 +77,7 @@ int importTrial(const QStringList& args)
     if (parser.positionalArguments().size() != 1)
         return fail(command, QStringLiteral("expected one FILE.tlog (see --help)"), kExitUsage);
     try {
-        const auto store = openStore(parser.value(db), true);
+        const auto store = openStore(parser.value(db), StoreAccess::Create);
         const auto r = records::mavlink_rows::importTlog(*store, parser.positionalArguments()[0].toStdString(),
                                                          PARKBOT_VERSION_STRING);
         if (parser.isSet(json))

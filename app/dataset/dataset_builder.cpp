@@ -4,6 +4,7 @@
 #include "yolo_labels.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/perception/image_file.hpp"
 #include "parkbot/sim/patch_compositor.hpp"
 #include "parkbot/sim/sim_world.hpp"
 
@@ -71,9 +72,7 @@ std::vector<Photo> loadPhotos(const fs::path& src, int maxPhotos)
         Photo p;
         p.name = f.filename().string();
         p.stem = f.stem().string();
-        p.bgr = cv::imread(f.string(), cv::IMREAD_COLOR);
-        if (p.bgr.empty())
-            throw Error(f.string() + ": cannot decode the image");
+        p.bgr = perception::readImageFile(f.string());
         const fs::path label = labels / (p.stem + ".txt");
         if (fs::exists(label, ec))
             for (const LabelledBox& b : readYoloLabels(label.string(), p.bgr.cols, p.bgr.rows))

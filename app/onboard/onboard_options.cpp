@@ -122,7 +122,7 @@ std::optional<OnboardOptions> parseOnboardOptions(const QStringList& arguments, 
             return fallback;
         bool good = false;
         const double v = parser.value(opt).toDouble(&good);
-        if (!good || v < lo || v > hi) {
+        if (!good || !(v >= lo && v <= hi)) { // NaN fails both
             *error = QStringLiteral("--%1 %2: expected a number from %3 to %4")
                          .arg(opt.names().first(), parser.value(opt))
                          .arg(lo)

@@ -101,6 +101,12 @@ SqliteTrialStore::SqliteTrialStore(const std::string& path, SqliteStoreOptions o
 
 SqliteTrialStore::~SqliteTrialStore() = default;
 
+std::vector<std::string> SqliteTrialStore::storageFiles() const
+{
+    const std::string& p = db_->path();
+    return {p, p + "-wal", p + "-shm", p + "-journal"};
+}
+
 void SqliteTrialStore::requireWritable(const char* what)
 {
     if (!inserts_)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 namespace parkbot::records {
 
@@ -23,20 +24,85 @@ void requireTrial(const TrialStore& store, TrialId id)
         throw Error("no trial " + std::to_string(id) + " in the records database");
 }
 
-std::ofstream openOut(const std::string& path)
-{
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out)
-        throw Error("export '" + path + "': cannot be created");
-    return out;
-}
+/// An export is written beside its destination as PATH.partial and renamed over PATH only when
+/// complete, so a failed export (a damaged database, a full disk) leaves no file that looks
+/// whole, and an existing PATH stays as it was until the new one is ready.
+class PartialFile {
+public:
+    PartialFile(const TrialStore& store, std::string path)
+        : path_(std::move(path))
+        , partial_(path_ + ".partial")
+    {
+        refuseStorageFile(store, path_);
+        refuseStorageFile(store, partial_);
+    }
+    PartialFile(const PartialFile&) = delete;
+    PartialFile& operator=(const PartialFile&) = delete;
+    ~PartialFile()
+    {
+        if (!committed_) {
+            std::error_code ec;
+            std::filesystem::remove(partial_, ec);
+        }
+    }
+    const std::string& partial() const { return partial_; }
+    void commit()
+    {
+        std::error_code ec;
+        std::filesystem::rename(partial_, path_, ec);
+        if (ec)
+            throw Error("export '" + path_ + "': cannot put the finished file in place: " + ec.message());
+        committed_ = true;
+    }
 
-void closeOut(std::ofstream& out, const std::string& path)
-{
-    out.flush();
-    if (!out)
-        throw Error("export '" + path + "': write failed (disk full?)");
-}
+private:
+    /// The records database must never be the export's destination: writing there would
+    /// truncate the very file being read.
+    static void refuseStorageFile(const TrialStore& store, const std::string& path)
+    {
+        std::error_code ec;
+        const auto target = std::filesystem::weakly_canonical(path, ec);
+        for (const std::string& f : store.storageFiles()) {
+            std::error_code ec2;
+            const bool same = std::filesystem::exists(f, ec2) && std::filesystem::exists(path, ec2)
+                                  ? std::filesystem::equivalent(f, path, ec2)
+                                  : !ec && std::filesystem::weakly_canonical(f, ec2) == target;
+            if (same)
+                throw Error("export '" + path + "': that is the records database's own file (" + f
+                            + "); choose another path");
+        }
+    }
+
+    std::string path_, partial_;
+    bool committed_ = false;
+};
+
+/// An output stream into a PartialFile; finish() checks the writes and puts the file in place.
+class ExportFile {
+public:
+    ExportFile(const TrialStore& store, const std::string& path)
+        : file_(store, path)
+        , path_(path)
+        , out_(file_.partial(), std::ios::binary | std::ios::trunc)
+    {
+        if (!out_)
+            throw Error("export '" + path + "': cannot be created");
+    }
+    std::ofstream& out() { return out_; }
+    void finish()
+    {
+        out_.flush();
+        if (!out_)
+            throw Error("export '" + path_ + "': write failed (disk full?)");
+        out_.close();
+        file_.commit();
+    }
+
+private:
+    PartialFile file_;
+    std::string path_;
+    std::ofstream out_;
+};
 
 std::string num(double v)
 {
@@ -99,7 +165,8 @@ std::string jsonString(const std::string& text)
 ExportCounts exportTlog(const TrialStore& store, TrialId id, const std::string& path)
 {
     requireTrial(store, id);
-    std::ofstream out = openOut(path);
+    ExportFile file(store, path);
+    std::ofstream& out = file.out();
     std::int64_t n = 0;
     store.forEachFrame(id, [&](const FrameRow& f) {
         char ts[8];
@@ -110,7 +177,7 @@ ExportCounts exportTlog(const TrialStore& store, TrialId id, const std::string& 
         out.write(reinterpret_cast<const char*>(f.bytes.data()), static_cast<std::streamsize>(f.bytes.size()));
         ++n;
     });
-    closeOut(out, path);
+    file.finish();
     return {{{"frames", n}}, {path}};
 }
 
@@ -124,10 +191,10 @@ ExportCounts exportCsv(const TrialStore& store, TrialId id, const std::string& f
     ExportCounts c;
     const auto file = [&](const std::string& name, const std::string& header, auto&& body) {
         const std::string path = (std::filesystem::path(folder) / (name + ".csv")).string();
-        std::ofstream out = openOut(path);
-        out << header << '\n';
-        c.rows[name] = body(out);
-        closeOut(out, path);
+        ExportFile f(store, path);
+        f.out() << header << '\n';
+        c.rows[name] = body(f.out());
+        f.finish();
         c.files.push_back(path);
     };
     file("poses", "t_s,lat_deg,lon_deg,alt_m,heading_deg,speed_mps,fix_type,h_acc_m,crosstrack_m", [&](std::ofstream& o) {
@@ -218,7 +285,8 @@ ExportCounts exportGeoJson(const TrialStore& store, TrialId id, const std::strin
         throw Error("no trial " + std::to_string(id) + " in the records database");
     const auto poses = store.poses(id, kAll_min, kAll_max);
     const auto detections = store.detections(id);
-    std::ofstream out = openOut(path);
+    ExportFile file(store, path);
+    std::ofstream& out = file.out();
     out << "{\"type\":\"FeatureCollection\",\"features\":[";
     out << "{\"type\":\"Feature\",\"properties\":{\"kind\":\"track\",\"trial_id\":" << id
         << ",\"field\":" << jsonString(trial->fieldName) << ",\"poses\":" << poses.size() << ",\"started_utc\":"
@@ -242,7 +310,7 @@ ExportCounts exportGeoJson(const TrialStore& store, TrialId id, const std::strin
         }
     }
     out << "]}\n";
-    closeOut(out, path);
+    file.finish();
     return {{{"track_points", std::int64_t(poses.size())},
              {"detections", std::int64_t(detections.size())},
              {"pickups", pickups}},
@@ -252,7 +320,9 @@ ExportCounts exportGeoJson(const TrialStore& store, TrialId id, const std::strin
 ExportCounts exportMcap(const TrialStore& store, TrialId id, const std::string& path)
 {
     requireTrial(store, id);
-    McapWriter w(path, "", "parkbot records");
+    PartialFile file(store, path);
+    std::optional<McapWriter> writer(std::in_place, file.partial(), "", "parkbot records");
+    McapWriter& w = *writer;
     const auto object = [](const std::string& props) { return "{\"type\":\"object\",\"properties\":{" + props + "}}"; };
     const std::uint16_t poseSchema = w.addSchema(
         "parkbot.Pose", object("\"t_us\":{\"type\":\"integer\"},\"lat_deg\":{\"type\":\"number\"},\"lon_deg\":{\"type\":"
@@ -288,11 +358,14 @@ ExportCounts exportMcap(const TrialStore& store, TrialId id, const std::string& 
                 "{\"t_us\":" + num(e.t_us) + ",\"kind\":" + jsonString(e.kind) + ",\"severity\":" + num(std::int64_t(e.severity))
                     + ",\"text\":" + jsonString(e.text) + "}");
     w.finish();
-    return {{{"pose", std::int64_t(w.messages(pose))},
-             {"classification", std::int64_t(w.messages(cls))},
-             {"detection", std::int64_t(w.messages(det))},
-             {"event", std::int64_t(w.messages(ev))}},
-            {path}};
+    ExportCounts counts{{{"pose", std::int64_t(w.messages(pose))},
+                         {"classification", std::int64_t(w.messages(cls))},
+                         {"detection", std::int64_t(w.messages(det))},
+                         {"event", std::int64_t(w.messages(ev))}},
+                        {path}};
+    writer.reset(); // closes the file before it is renamed
+    file.commit();
+    return counts;
 }
 
 } // namespace parkbot::records

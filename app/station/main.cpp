@@ -73,7 +73,7 @@ int main(int argc, char* argv[])
     if (parser.isSet(speedUp)) {
         bool ok = false;
         options.demoSpeedUp = parser.value(speedUp).toDouble(&ok);
-        if (!ok || options.demoSpeedUp <= 0 || options.demoSpeedUp > 1000) {
+        if (!ok || !(options.demoSpeedUp > 0 && options.demoSpeedUp <= 1000)) { // NaN fails
             err << "parkbot-station: --speed-up: '" << parser.value(speedUp) << "' is not a number in (0, 1000]\n";
             return 2;
         }

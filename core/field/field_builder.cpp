@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace parkbot {
@@ -154,6 +155,39 @@ bool resolveObstacles(const std::string& fieldWhere, Ring& boundary, std::vector
     return true;
 }
 
+struct FarVertex {
+    std::string where;
+    std::size_t index;
+    double x, y;
+};
+/// A coordinate in at most 7 significant digits (a typo can be 300 digits long in fixed notation).
+std::string shortNumber(double v)
+{
+    std::ostringstream o;
+    o.precision(7);
+    o << v;
+    return o.str();
+}
+
+/// The first vertex of any ring further than limit from the origin on either axis.
+std::optional<FarVertex> farVertex(const RawFieldDocument& doc, double limit)
+{
+    const auto inRing = [&](const RawRing& ring) -> std::optional<FarVertex> {
+        for (std::size_t i = 0; i < ring.coords.size(); ++i)
+            if (!(std::abs(ring.coords[i][0]) <= limit && std::abs(ring.coords[i][1]) <= limit))
+                return FarVertex{ring.where, i, ring.coords[i][0], ring.coords[i][1]};
+        return std::nullopt;
+    };
+    for (const std::vector<RawPolygon>* set : {&doc.boundaries, &doc.obstacles})
+        for (const RawPolygon& p : *set) {
+            if (auto f = inRing(p.outer))
+                return f;
+            for (const RawRing& h : p.holes)
+                if (auto f = inRing(h))
+                    return f;
+        }
+    return std::nullopt;
+}
 } // namespace
 
 FieldBuildResult buildFields(const RawFieldDocument& doc, const FieldBuildOptions& options)
@@ -171,6 +205,18 @@ FieldBuildResult buildFields(const RawFieldDocument& doc, const FieldBuildOption
     if (doc.boundaries.empty()) {
         problems.push_back({Severity::Error, "no-boundary", "", "the file holds no boundary polygon"});
         return result;
+    }
+    if (kind == CoordinateKind::LocalMetres) {
+        // The same plausibility as for degrees, in metres: a vertex far out (1e300 m, a typo of
+        // a few digits) is not a lawn, and the polygon operations cannot represent it.
+        const double maxOffset_m = options.maxSpan_deg * 111'000.0;
+        if (auto far = farVertex(doc, maxOffset_m)) {
+            problems.push_back({Severity::Error, "implausible-local-metres", far->where,
+                                "vertex " + std::to_string(far->index) + " (" + shortNumber(far->x) + ", " + shortNumber(far->y)
+                                    + ") m lies more than " + fmt(maxOffset_m / 1000.0, 1)
+                                    + " km from the origin: too far for a field in local metres"});
+            return result;
+        }
     }
     if (kind == CoordinateKind::LonLat) {
         double minLon = 1e9, maxLon = -1e9, minLat = 1e9, maxLat = -1e9;

@@ -44,9 +44,15 @@ RawPolygon readPolygon(const json& rings, const std::string& where, const std::s
     return poly;
 }
 
+/// GeometryCollections nest; deeper than this is not a field but an attack on the stack.
+constexpr int kMaxGeometryNesting = 32;
+
 void readGeometry(const json& geometry, const std::string& where, const std::string& name, const std::string& role,
-                  RawFieldDocument& doc)
+                  RawFieldDocument& doc, int depth = 0)
 {
+    if (depth > kMaxGeometryNesting)
+        throw Error((where.size() > 60 ? where.substr(0, 60) + "..." : where) + ": GeometryCollections nested deeper than "
+                    + std::to_string(kMaxGeometryNesting) + " levels");
     if (!geometry.is_object())
         throw Error(where + ": geometry is missing or not an object");
     const std::string type = stringProperty(geometry, {"type"});
@@ -65,7 +71,7 @@ void readGeometry(const json& geometry, const std::string& where, const std::str
         if (!geoms.is_array())
             throw Error(where + ": GeometryCollection without a \"geometries\" array");
         for (std::size_t i = 0; i < geoms.size(); ++i)
-            readGeometry(geoms[i], where + " geometry " + std::to_string(i), name, role, doc);
+            readGeometry(geoms[i], where + " geometry " + std::to_string(i), name, role, doc, depth + 1);
         return;
     } else {
         doc.problems.push_back({Severity::Info, "ignored-geometry", where,
@@ -89,6 +95,8 @@ void readFeature(const json& feature, std::size_t index, RawFieldDocument& doc)
     std::string where = "feature " + std::to_string(index);
     if (!name.empty())
         where += " ('" + name + "')";
+    if (props.is_object() && props.contains("role") && !props["role"].is_string() && !props["role"].is_null())
+        throw Error(where + ": role must be a string (\"boundary\" or \"obstacle\"), got " + props["role"].dump().substr(0, 40));
     std::string role = stringProperty(props, {"role"});
     if (!role.empty() && role != "boundary" && role != "obstacle")
         throw Error(where + ": unknown role '" + role + "' (expected \"boundary\" or \"obstacle\")");

@@ -31,15 +31,24 @@ inline pugi::xml_node child(const pugi::xml_node& node, const char* name)
     return {};
 }
 
-/// All descendants (depth first) with that local name.
-inline void descendants(const pugi::xml_node& node, const char* name, std::vector<pugi::xml_node>& out)
+/// All descendants (depth first) with that local name. Iterative: a file of 200 000 nested
+/// folders must not overflow the stack.
+inline void descendants(const pugi::xml_node& root, const char* name, std::vector<pugi::xml_node>& out)
 {
-    for (pugi::xml_node c : node.children()) {
-        if (c.type() != pugi::node_element)
+    pugi::xml_node n = root.first_child();
+    while (n) {
+        const bool element = n.type() == pugi::node_element;
+        if (element && isNamed(n, name))
+            out.push_back(n);
+        if (element && n.first_child()) {
+            n = n.first_child();
             continue;
-        if (isNamed(c, name))
-            out.push_back(c);
-        descendants(c, name, out);
+        }
+        while (n != root && !n.next_sibling())
+            n = n.parent();
+        if (n == root)
+            return;
+        n = n.next_sibling();
     }
 }
 

@@ -1,21 +1,34 @@
 #include "parkbot/geo/polygon_ops.hpp"
 
+#include "parkbot/core/error.hpp"
+
 #include <polyclipping/clipper.hpp>
 
 #include <cmath>
+#include <string>
 
 namespace parkbot {
 namespace {
 
 constexpr double kScale = 1.0 / kPolygonOpsResolution_m;
 
+/// Clipper's integer coordinates hold about 4.6e18 units (hiRange); beyond that it throws its
+/// own exception type, so a coordinate out of range is refused here with the core's.
+constexpr double kMaxCoordinate_m = 1e14;
+
+ClipperLib::cInt toUnits(double v_m)
+{
+    if (!(std::abs(v_m) <= kMaxCoordinate_m))
+        throw Error("polygon operations: coordinate " + std::to_string(v_m) + " m is outside +-1e14 m");
+    return static_cast<ClipperLib::cInt>(std::llround(v_m * kScale));
+}
+
 ClipperLib::Path toPath(const Ring& ring)
 {
     ClipperLib::Path path;
     path.reserve(ring.size());
     for (Point2 p : ring)
-        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * kScale)),
-                          static_cast<ClipperLib::cInt>(std::llround(p.y * kScale)));
+        path.emplace_back(toUnits(p.x), toUnits(p.y));
     return path;
 }
 

@@ -1,9 +1,8 @@
 #include "parkbot/perception/evaluation.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/perception/image_file.hpp"
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -103,10 +102,27 @@ std::vector<LabelledImage> loadLabelledFolder(const std::string& folder)
         if (!fs::is_directory(dir, ec))
             throw Error(folder + ": no " + sub + "/ subfolder (a dataset has trash/ and no-trash/)");
         std::vector<fs::path> files;
+        // Linked folders are followed (a dataset assembled from links), but one that leads back
+        // to a folder already listed or above it would count photos twice or under the wrong label.
+        const fs::path realRoot = fs::weakly_canonical(root, ec), realDir = fs::weakly_canonical(dir, ec);
+        std::set<fs::path> listed{realDir};
         for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink, ec);
-             !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-            if (it->is_regular_file(ec) && isImage(it->path()))
+             !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+            if (it->is_directory(ec)) {
+                std::error_code ec2;
+                const fs::path real = fs::weakly_canonical(it->path(), ec2);
+                const auto within = [](const fs::path& inner, const fs::path& outer) {
+                    const auto [o, i] = std::mismatch(outer.begin(), outer.end(), inner.begin(), inner.end());
+                    return o == outer.end();
+                };
+                if (ec2 || !listed.insert(real).second || within(realRoot, real)
+                    || (within(real, realRoot) && !within(real, realDir)))
+                    throw Error(it->path().string() + ": a linked folder that leads back into the dataset (a loop, a "
+                                                      "second copy or the other label's folder): refused");
+            } else if (it->is_regular_file(ec) && isImage(it->path())) {
                 files.push_back(it->path());
+            }
+        }
         if (ec)
             throw Error(dir.string() + ": cannot list: " + ec.message());
         std::sort(files.begin(), files.end());
@@ -190,18 +206,7 @@ BinaryMetrics binaryMetrics(const std::vector<bool>& truth, const std::vector<do
 
 cv::Mat readFrame(const std::string& path)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-        throw Error(path + ": no such image file");
-    cv::Mat image;
-    {
-        // imread logs its own warning for an unreadable file; the one-line error says it.
-        const auto previous = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-        image = cv::imread(path, cv::IMREAD_COLOR);
-        cv::utils::logging::setLogLevel(previous);
-    }
-    if (image.empty())
-        throw Error(path + ": cannot read as an image (not a JPEG, PNG or other format OpenCV decodes)");
+    cv::Mat image = readImageFile(path);
     if (image.cols != kFrameSize_px || image.rows != kFrameSize_px)
         cv::resize(image, image, {kFrameSize_px, kFrameSize_px}, 0, 0, cv::INTER_AREA);
     return image;

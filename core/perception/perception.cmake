@@ -15,6 +15,7 @@ target_sources(parkbot_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/frame_preprocessing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/classifier_factory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/evaluation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/image_file.cpp
 )
 target_include_directories(parkbot_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(parkbot_core PUBLIC opencv_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_dnn OpenSSL::Crypto)

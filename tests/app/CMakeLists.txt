@@ -1,5 +1,5 @@
 parkbot_add_qt_test(NAME test_cli_field SOURCES test_cli_field.cpp LIBS parkbot_testsupport LABEL integration)
-add_dependencies(test_cli_field parkbot)
+add_dependencies(test_cli_field parkbot parkbot-onboard)
 find_package(SQLite3 REQUIRED)
 parkbot_add_qt_test(NAME test_records SOURCES test_records.cpp LIBS parkbot_records parkbot_testsupport SQLite::SQLite3)
 parkbot_add_qt_test(NAME test_station_ui SOURCES test_station_ui.cpp LIBS parkbot_ui parkbot_testsupport Qt6::Widgets)

@@ -2,6 +2,8 @@
 #include "process_run.hpp"
 #include "test_data.hpp"
 
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -26,6 +28,8 @@ private slots:
     void usageErrors();
     void convertThenCheck();
     void regressionSubcommandHelpNamesTheSubcommand();
+    void regressionOutputsNeverOverwriteTheirInput();
+    void regressionNanOptionsAreRefused();
 };
 
 void TestCliField::helpListsEveryCommand()
@@ -123,6 +127,56 @@ void TestCliField::regressionSubcommandHelpNamesTheSubcommand()
     const Run r = runParkbot({QStringLiteral("field"), QStringLiteral("check"), QStringLiteral("--help")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.startsWith("Usage: parkbot field check [options]"), r.out.left(80).constData());
+}
+
+// Found by a bad-input audit: `plan F --out F` (or --qgc-plan F, even on a read-only file) and
+// `field convert F F` replaced the field by their output.
+void TestCliField::regressionOutputsNeverOverwriteTheirInput()
+{
+    QTemporaryDir dir;
+    const QString field = dir.filePath(QStringLiteral("lawn.geojson"));
+    QVERIFY(QFile::copy(parkbot::test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")), field));
+    QFile f(field);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray before = f.readAll();
+    f.close();
+    const QString viaDots = dir.filePath(QStringLiteral("sub/../lawn.geojson"));
+    const QList<QStringList> runs{
+        {QStringLiteral("plan"), field, QStringLiteral("--out"), field},
+        {QStringLiteral("plan"), field, QStringLiteral("--qgc-plan"), viaDots},
+        {QStringLiteral("plan"), field, QStringLiteral("--out"), dir.filePath(QStringLiteral("p.geojson")), QStringLiteral("--png"),
+         dir.filePath(QStringLiteral("p.geojson"))},
+        {QStringLiteral("field"), QStringLiteral("convert"), field, field},
+    };
+    for (const QStringList& args : runs) {
+        const Run r = runParkbot(args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("refusing to write over it"), r.err.constData());
+    }
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), before);
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("p.geojson"))));
+}
+
+// Found by a bad-input audit: "nan" parses as a number, and range checks such as v <= 0 let it
+// through (`parkbot trial --speed-up nan` ran; parkbot-onboard started with it).
+void TestCliField::regressionNanOptionsAreRefused()
+{
+    const QString field = parkbot::test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"));
+    for (const QStringList& args : QList<QStringList>{
+             {QStringLiteral("plan"), field, QStringLiteral("--cell"), QStringLiteral("nan")},
+             {QStringLiteral("plan"), field, QStringLiteral("--angle"), QStringLiteral("1e308")},
+             {QStringLiteral("trial"), field, QStringLiteral("--speed-up"), QStringLiteral("nan")},
+             {QStringLiteral("trial"), field, QStringLiteral("--battery-drain"), QStringLiteral("nan")}}) {
+        const Run r = runParkbot(args, 20000);
+        QVERIFY2(r.exitCode == 2, qPrintable(args.join(' ') + QStringLiteral(": ") + QString::fromUtf8(r.err)));
+    }
+    const Run onboard = parkbot::test::runProcess(parkbot::test::binary(QStringLiteral("parkbot-onboard")),
+                                                  {QStringLiteral("--sim"), QStringLiteral("--field"), field,
+                                                   QStringLiteral("--speed-up"), QStringLiteral("nan")},
+                                                  20000);
+    QVERIFY2(onboard.finished && onboard.exitCode == 2, onboard.err.constData());
+    QVERIFY2(onboard.err.contains("--speed-up nan"), onboard.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCliField)

@@ -1,7 +1,9 @@
 // Every shared field file loads (or is refused with the right message); areas against
 // independent computations; round trips through every writable format.
 #include "parkbot/core/error.hpp"
+#include "parkbot/field/field_builder.hpp"
 #include "parkbot/field/field_io.hpp"
+#include "parkbot/geo/polygon_ops.hpp"
 #include "test_data.hpp"
 
 #include <GeographicLib/Geodesic.hpp>
@@ -13,6 +15,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cstring>
 
 using namespace parkbot;
 
@@ -115,6 +119,7 @@ private slots:
     void syntaxErrorsSayWhere();
     void missingAndEmptyFiles();
     void regressionJsonLibraryErrorsBecomeErrors();
+    void regressionHostileFilesAreRefusedNotCrashed();
 };
 
 void TestFieldFiles::everySharedFieldLoadsOrIsRefused_data()
@@ -329,6 +334,75 @@ void TestFieldFiles::regressionJsonLibraryErrorsBecomeErrors()
     QVERIFY_THROWS_EXCEPTION(Error, readOpenMower(R"({"areas":[],"datum":{"lat":"north"}})"));
     const auto props = readGeoJson(R"({"type":"Feature","properties":[1,2],"geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]}})");
     QCOMPARE(props.boundaries.size(), std::size_t(1));
+}
+
+// Found by a bad-input audit of the command line: each of these crashed `parkbot field check`
+// (a stack overflow, Clipper's own exception through std::terminate) or silently dropped an
+// obstacle.
+void TestFieldFiles::regressionHostileFilesAreRefusedNotCrashed()
+{
+    // 20 000 nested GeometryCollections: refused at a depth of 32, not a stack overflow.
+    std::string deep;
+    for (int i = 0; i < 20000; ++i)
+        deep += R"({"type":"GeometryCollection","geometries":[)";
+    deep += R"({"type":"Polygon","coordinates":[[[0,0],[0.0001,0],[0.0001,0.0001],[0,0]]]})";
+    for (int i = 0; i < 20000; ++i)
+        deep += "]}";
+    try {
+        readGeoJson(deep);
+        QFAIL("20 000 nested GeometryCollections accepted");
+    } catch (const Error& e) {
+        QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("nested deeper than 32 levels")), e.what());
+        QVERIFY2(std::strlen(e.what()) < 200, e.what());
+    }
+    // 200 000 nested KML folders around one placemark: found, without recursion.
+    std::string kml = R"(<?xml version="1.0"?><kml xmlns="http://www.opengis.net/kml/2.2"><Document>)";
+    for (int i = 0; i < 200000; ++i)
+        kml += "<Folder>";
+    kml += "<Placemark><name>deep</name><Polygon><outerBoundaryIs><LinearRing><coordinates>8,47 8.0001,47 "
+           "8.0001,47.0001 8,47</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>";
+    for (int i = 0; i < 200000; ++i)
+        kml += "</Folder>";
+    kml += "</Document></kml>";
+    const RawFieldDocument doc = readKml(kml);
+    QCOMPARE(doc.boundaries.size(), std::size_t(1));
+    QCOMPARE(doc.boundaries[0].name, std::string("deep"));
+
+    // A role that is not a string used to read as "boundary": the obstacle became a second field.
+    for (const char* role : {"true", "5", R"(["obstacle"])"}) {
+        const std::string text = std::string(R"({"type":"FeatureCollection","features":[)")
+            + R"({"type":"Feature","properties":{"name":"lawn"},"geometry":{"type":"Polygon","coordinates":[[[0,0],[0.001,0],[0.001,0.001],[0,0]]]}},)"
+            + R"({"type":"Feature","properties":{"name":"sign","role":)" + role
+            + R"(},"geometry":{"type":"Polygon","coordinates":[[[0.0002,0.0001],[0.0003,0.0001],[0.0003,0.0002],[0.0002,0.0001]]]}}]})";
+        try {
+            readGeoJson(text);
+            QFAIL(qPrintable(QStringLiteral("role %1 accepted").arg(QString::fromUtf8(role))));
+        } catch (const Error& e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("feature 1 ('sign'): role must be a string")), e.what());
+        }
+    }
+
+    // Local metres far out (1e300, 1e13 m: typos) are refused with the vertex, before Clipper sees them.
+    for (const double far : {1e300, 1e13, -2e4}) {
+        RawFieldDocument raw;
+        raw.format = "geojson";
+        raw.kind = CoordinateKind::LocalMetres;
+        RawPolygon p;
+        p.outer.where = "feature 0 ring 0";
+        p.outer.coords = {{0, 0}, {10, 0}, {far, 10}, {0, 10}};
+        raw.boundaries.push_back(p);
+        FieldBuildOptions options;
+        options.localOrigin = kGardenOrigin;
+        const FieldBuildResult r = buildFields(raw, options);
+        QVERIFY(!r.ok());
+        QVERIFY(hasCode(r, "implausible-local-metres"));
+        const auto it = std::find_if(r.problems.begin(), r.problems.end(),
+                                     [](const Problem& pr) { return pr.code == "implausible-local-metres"; });
+        QVERIFY2(it->where == "feature 0 ring 0" && it->message.find("vertex 2") != std::string::npos, it->message.c_str());
+        QVERIFY2(it->message.size() < 160, it->message.c_str());
+    }
+    // The polygon operations themselves refuse such a coordinate with the core's exception.
+    QVERIFY_THROWS_EXCEPTION(Error, unionOf({Ring{{0, 0}, {1e300, 0}, {0, 1}}}));
 }
 
 int runFieldFileTests(int argc, char** argv)

@@ -170,6 +170,56 @@ private slots:
         QVERIFY2(oneLineError(r.err, "parkbot classify: --tiling"), r.err.constData());
     }
 
+    // Found by a bad-input audit: a PNG whose header claims 100 000 x 100 000 pixels aborted
+    // classify and evaluate (OpenCV's exception through std::terminate); a JPEG cut in half was
+    // classified as if whole (libjpeg fills the rest with grey and only warns); a dataset folder
+    // linking back to its parent counted the no-trash photos as trash.
+    void regressionHostileImagesGiveOneLine()
+    {
+        QTemporaryDir bad;
+        // A 1 x 1 PNG, its IHDR then claiming 100 000 x 100 000 (with a correct CRC).
+        std::vector<unsigned char> png;
+        QVERIFY(cv::imencode(".png", cv::Mat(1, 1, CV_8UC3, cv::Scalar(0, 128, 0)), png));
+        const auto put32 = [&](std::size_t at, std::uint32_t v) {
+            for (int i = 0; i < 4; ++i)
+                png[at + std::size_t(i)] = static_cast<unsigned char>(v >> (24 - 8 * i));
+        };
+        put32(16, 100000); // IHDR data starts at 16: width, height
+        put32(20, 100000);
+        std::uint32_t crc = 0xFFFFFFFFu; // CRC-32 over the chunk type and data (bytes 12..28)
+        for (std::size_t i = 12; i < 29; ++i) {
+            crc ^= png[i];
+            for (int k = 0; k < 8; ++k)
+                crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+        }
+        put32(29, ~crc);
+        QVERIFY(writeAll(bad.filePath("huge.png"), QByteArray(reinterpret_cast<const char*>(png.data()), qsizetype(png.size()))));
+        auto r = runParkbot({"classify", "--model", "default", bad.filePath("huge.png")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(oneLineError(r.err, "parkbot classify: ") && r.err.contains("huge.png: cannot decode the image"), r.err.constData());
+
+        // A real photo cut in half.
+        const QByteArray photo = readAll(parkbot::test::sharedData("images/grass-objects/images/Complex_0009_jpg.jpg"));
+        QVERIFY(photo.size() > 1000);
+        QVERIFY(writeAll(bad.filePath("half.jpg"), photo.left(photo.size() / 2)));
+        QVERIFY(writeAll(bad.filePath("whole.jpg"), photo));
+        r = runParkbot({"classify", "--model", "default", bad.filePath("half.jpg")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(oneLineError(r.err, "parkbot classify: ") && r.err.contains("half.jpg: truncated JPEG"), r.err.constData());
+        r = runParkbot({"classify", "--model", "default", bad.filePath("whole.jpg")});
+        QVERIFY2(r.exitCode == 0 && r.out.contains("whole.jpg"), r.err.constData());
+
+        // A dataset whose trash/ links back to the dataset.
+        QVERIFY(QDir().mkpath(bad.filePath("ds/no-trash")) && QDir().mkpath(bad.filePath("ds/trash")));
+        QVERIFY(QFile::copy(bad.filePath("whole.jpg"), bad.filePath("ds/no-trash/a.jpg")));
+        QVERIFY(QFile::copy(bad.filePath("whole.jpg"), bad.filePath("ds/trash/b.jpg")));
+        QVERIFY(QFile::link("..", bad.filePath("ds/trash/loop")));
+        r = runParkbot({"evaluate", "--model", "colour", bad.filePath("ds")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(oneLineError(r.err, "parkbot evaluate: ") && r.err.contains("trash/loop: a linked folder that leads back"),
+                 r.err.constData());
+    }
+
     void onboardRunsAndReportsTheModel()
     {
         // The real daemon on a real UDP socket: its model STATUSTEXT names the fixture and its hash.

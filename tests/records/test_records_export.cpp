@@ -7,6 +7,7 @@
 #include "process_run.hpp"
 #include "test_data.hpp"
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -40,6 +41,14 @@ QJsonObject node(const QString& script, const QString& file)
     return lastJson(r.out);
 }
 
+QByteArray fileHash(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex();
+}
+
 std::set<QString> keys(const QJsonObject& o)
 {
     std::set<QString> k;
@@ -59,6 +68,9 @@ private slots:
     void mcapExportReadsBackWithMcapCore();
     void csvHasOneFilePerTableTimeFirst();
     void importedTlogExportsItsTrack();
+    void regressionExportOverTheDatabaseIsRefused();
+    void regressionFailedExportLeavesNoFile();
+    void regressionReadingCommandsLeaveTheDatabaseAlone();
     void badInputIsRefused();
 
 private:
@@ -224,6 +236,89 @@ void TestRecordsExport::importedTlogExportsItsTrack()
     }
     QVERIFY(states >= 3);
     QVERIFY(status >= 1);
+}
+
+// Found by a bad-input audit: `trials export --out` naming the --db file truncated the database
+// (tlog) or replaced it by the GeoJSON it had just read.
+void TestRecordsExport::regressionExportOverTheDatabaseIsRefused()
+{
+    for (const QString& target : {db_, db_ + QStringLiteral("-wal"), dir_.filePath(QStringLiteral("./sub/../records.db"))}) {
+        for (const QString& format : {QStringLiteral("tlog"), QStringLiteral("geojson")}) {
+            const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                             QStringLiteral("--format"), format, QStringLiteral("--out"), target,
+                                             QStringLiteral("--db"), db_});
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.err.contains("the records database's own file"), r.err.constData());
+        }
+    }
+    records::SqliteTrialStore store(db_.toStdString(), {true});
+    QCOMPARE(store.counts(trial_).frames, counts_.frames);
+}
+
+// A failed export must leave nothing that looks like a finished file (it used to leave a
+// truncated tlog when the database read failed midway): everything is written as
+// PATH.partial and renamed over PATH at the end, so a failure at that last step (PATH is a
+// folder here) leaves the folder as it was and no .partial behind.
+void TestRecordsExport::regressionFailedExportLeavesNoFile()
+{
+    const QString target = dir_.filePath(QStringLiteral("a-folder.tlog"));
+    QVERIFY(QDir().mkpath(target + QStringLiteral("/inside")));
+    const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                     QStringLiteral("--format"), QStringLiteral("tlog"), QStringLiteral("--out"), target,
+                                     QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("a-folder.tlog") && r.err.contains("cannot put the finished file in place"), r.err.constData());
+    QVERIFY(QFileInfo(target).isDir());
+    QVERIFY(QFileInfo::exists(target + QStringLiteral("/inside")));
+    QVERIFY(!QFileInfo::exists(target + QStringLiteral(".partial")));
+    // A good export over an existing file replaces it whole and leaves no .partial either.
+    const QString good = dir_.filePath(QStringLiteral("good.tlog"));
+    for (int i = 0; i < 2; ++i) {
+        const auto ok = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_),
+                                          QStringLiteral("--format"), QStringLiteral("tlog"), QStringLiteral("--out"), good,
+                                          QStringLiteral("--db"), db_});
+        QCOMPARE(ok.exitCode, 0);
+    }
+    QVERIFY(QFileInfo(good).size() > 1000);
+    QVERIFY(!QFileInfo::exists(good + QStringLiteral(".partial")));
+}
+
+// Found by a bad-input audit: list/show/export opened the database for writing, so a copy in
+// rollback-journal mode was converted to WAL (and left -wal/-shm files), an empty file became a
+// fresh records database, and an immutable one was refused. Reading commands now open it
+// read-only.
+void TestRecordsExport::regressionReadingCommandsLeaveTheDatabaseAlone()
+{
+    const QString copy = dir_.filePath(QStringLiteral("rollback-copy.db"));
+    {
+        records::Database d(db_.toStdString());
+        d.exec("VACUUM INTO '" + copy.toStdString() + "'"); // a copy in rollback-journal mode
+    }
+    const QByteArray before = fileHash(copy);
+    QVERIFY(!before.isEmpty());
+    const QList<QStringList> reads{
+        {QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--json")},
+        {QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--json")},
+        {QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_), QStringLiteral("--format"),
+         QStringLiteral("geojson"), QStringLiteral("--out"), dir_.filePath(QStringLiteral("copy.geojson"))},
+    };
+    for (QStringList args : reads) {
+        args << QStringLiteral("--db") << copy;
+        const auto r = test::runParkbot(args);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+    }
+    QCOMPARE(fileHash(copy), before);
+    QVERIFY(!QFileInfo::exists(copy + QStringLiteral("-wal")));
+    QVERIFY(!QFileInfo::exists(copy + QStringLiteral("-shm")));
+
+    const QString empty = dir_.filePath(QStringLiteral("empty.db"));
+    QFile f(empty);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.close();
+    const auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--db"), empty});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("empty.db") && r.err.contains("the file is empty"), r.err.constData());
+    QCOMPARE(QFileInfo(empty).size(), 0);
 }
 
 void TestRecordsExport::badInputIsRefused()

@@ -31,6 +31,8 @@ public:
 
     Database& database() { return *db_; }
     const std::string& path() const { return db_->path(); }
+    /// The database file and its -wal, -shm and -journal companions.
+    std::vector<std::string> storageFiles() const override;
     /// The trials recoverInterrupted() found when this store opened.
     const std::vector<TrialId>& recoveredOnOpen() const { return recovered_; }
 

@@ -7,6 +7,8 @@
 //  - geojson: a FeatureCollection: the track as a LineString, detections and pickups as Points;
 //  - mcap: JSON channels /pose, /classification, /detection, /event (Foxglove, Lichtblick).
 // Each throws parkbot::Error naming the file when it cannot write it or there is no such trial.
+// Each file is written as PATH.partial and renamed over PATH once complete (a failed export
+// leaves nothing that looks whole); a PATH that is one of the store's own files is refused.
 
 #include "parkbot/records/trial_store.hpp"
 

@@ -102,6 +102,10 @@ public:
 
     /// Every raw frame in time order, streamed (a 2-hour trial does not fit a vector well).
     virtual void forEachFrame(TrialId id, const std::function<void(const FrameRow&)>& visit) const = 0;
+
+    /// The files this store keeps its data in (an embedded database and its journals), empty for
+    /// a server: an export refuses to write over one of them.
+    virtual std::vector<std::string> storageFiles() const { return {}; }
 };
 
 } // namespace parkbot::records
