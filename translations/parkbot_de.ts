@@ -246,10 +246,6 @@
         <translation>hält: eine Ausfallsicherung hat den Roboter gestoppt (siehe Meldungen)</translation>
     </message>
     <message>
-        <source>e-stop latched (clear it to continue)</source>
-        <translation>Not-Halt gesperrt (zum Fortfahren aufheben)</translation>
-    </message>
-    <message>
         <source>no RTK fix (RTK float)</source>
         <translation>kein RTK-Fix (RTK Float)</translation>
     </message>
@@ -284,6 +280,14 @@
     <message>
         <source>holding: %1</source>
         <translation>hält: %1</translation>
+    </message>
+    <message>
+        <source>E-stop latched</source>
+        <translation>Not-Halt gesperrt</translation>
+    </message>
+    <message>
+        <source>hold Clear e-stop to continue</source>
+        <translation>zum Fortfahren „Not-Halt aufheben“ gedrückt halten</translation>
     </message>
 </context>
 <context>
@@ -640,6 +644,10 @@
     <message>
         <source>Could not open the link %1</source>
         <translation>Die Verbindung %1 konnte nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Opened %1: it has problems (Field check lists them); it cannot be planned</source>
+        <translation>%1 geöffnet: es hat Probleme (die Feldprüfung listet sie); es kann nicht geplant werden</translation>
     </message>
 </context>
 <context>
@@ -1138,7 +1146,7 @@ Verworfen: %3 · %4</translation>
     </message>
     <message>
         <source>Rake cycle (hold)</source>
-        <translation>Rechenzyklus (halten)</translation>
+        <translation>Harkenzyklus (halten)</translation>
     </message>
     <message>
         <source>Run one pickup cycle: press and hold 1 s</source>
@@ -1484,6 +1492,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>state %1</source>
         <translation>Zustand %1</translation>
+    </message>
+    <message>
+        <source>⚠ OVER the radio budget: %1 % (lower the stream rates)</source>
+        <translation>⚠ ÜBER dem Funkbudget: %1 % (Datenraten senken)</translation>
     </message>
 </context>
 <context>

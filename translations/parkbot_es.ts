@@ -246,10 +246,6 @@
         <translation>en espera: una protección (failsafe) detuvo el robot (véanse los mensajes)</translation>
     </message>
     <message>
-        <source>e-stop latched (clear it to continue)</source>
-        <translation>parada de emergencia enclavada (desactívela para continuar)</translation>
-    </message>
-    <message>
         <source>no RTK fix (RTK float)</source>
         <translation>sin fix RTK (RTK float)</translation>
     </message>
@@ -284,6 +280,14 @@
     <message>
         <source>holding: %1</source>
         <translation>en espera: %1</translation>
+    </message>
+    <message>
+        <source>E-stop latched</source>
+        <translation>Parada de emergencia activa</translation>
+    </message>
+    <message>
+        <source>hold Clear e-stop to continue</source>
+        <translation>mantenga «Desactivar parada de emergencia» para continuar</translation>
     </message>
 </context>
 <context>
@@ -640,6 +644,10 @@
     <message>
         <source>Could not open the link %1</source>
         <translation>No se pudo abrir el enlace %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: it has problems (Field check lists them); it cannot be planned</source>
+        <translation>Abierto %1: tiene problemas (la comprobación del campo los lista); no se puede planificar</translation>
     </message>
 </context>
 <context>
@@ -1484,6 +1492,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>state %1</source>
         <translation>estado %1</translation>
+    </message>
+    <message>
+        <source>⚠ OVER the radio budget: %1 % (lower the stream rates)</source>
+        <translation>⚠ POR ENCIMA del presupuesto de radio: %1 % (baje las tasas de envío)</translation>
     </message>
 </context>
 <context>

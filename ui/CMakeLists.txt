@@ -18,9 +18,11 @@ add_library(parkbot_ui STATIC
   main_window.cpp
   about_dialog.cpp
   units.cpp
+  wheel_guard.cpp
   include/parkbot/ui/units.hpp
   include/parkbot/ui/main_window.hpp
   include/parkbot/ui/about_dialog.hpp
+  include/parkbot/ui/wheel_guard.hpp
 )
 target_include_directories(parkbot_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(parkbot_ui PUBLIC parkbot_ui_map parkbot_ui_models parkbot_ui_tools parkbot_ui_livemap parkbot_ui_planning parkbot_ui_live parkbot_ui_security parkbot_ui_rtk parkbot_core parkbot_comms parkbot_records Qt6::Widgets)

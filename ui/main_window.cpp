@@ -5,6 +5,7 @@
 #include "parkbot/ui/map/layer_list_widget.hpp"
 #include "parkbot/ui/map/map_view.hpp"
 #include "parkbot/ui/models/field_files.hpp"
+#include "parkbot/ui/wheel_guard.hpp"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -45,6 +46,7 @@ MainWindow::MainWindow(QWidget* parent)
     setWindowTitle(tr("Parkbot Station"));
     setObjectName(QStringLiteral("parkbotMainWindow"));
     setAcceptDrops(true);
+    WheelGuard::install();
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
     resize(1366, 768);
 

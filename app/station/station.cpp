@@ -179,6 +179,10 @@ void Station::buildMenus()
 
 void Station::fieldValidityChanged()
 {
+    if (discardPlanOnOpen_) { // the first change after another file opened: its plan is not this field's
+        discardPlanOnOpen_ = false;
+        planning_->discardPlan();
+    }
     if (std::optional<Field> f = editor_->validField()) {
         live_->setField(f);
         planning_->setField(std::move(f));
@@ -203,12 +207,17 @@ void Station::fieldValidityChanged()
 bool Station::openField(const QString& path)
 {
     planOnValid_ = true;
+    discardPlanOnOpen_ = true;
     if (!editor_->openFile(path)) {
         planOnValid_ = false;
+        discardPlanOnOpen_ = false; // the field shown is still the one planned
         return false;
     }
     window_->addRecentFile(path);
-    report(kInfo, tr("Opened %1").arg(QFileInfo(path).fileName()));
+    const bool valid = editor_->validField().has_value();
+    report(valid ? kInfo : kWarning,
+           valid ? tr("Opened %1").arg(QFileInfo(path).fileName())
+                 : tr("Opened %1: it has problems (Field check lists them); it cannot be planned").arg(QFileInfo(path).fileName()));
     fieldValidityChanged();
     planOnValid_ = false;
     return true;

@@ -100,6 +100,7 @@ private:
     ui::livemap::MessagesPanel* messages_ = nullptr;
     StationLive* live_ = nullptr;
     bool planOnValid_ = false;
+    bool discardPlanOnOpen_ = false; ///< set while a file opens: the old plan goes at its first validity change
 };
 
 } // namespace parkbot::station

@@ -24,6 +24,7 @@ QString readinessName(ReadinessState s)
     case ReadinessState::Paused: return tr("Paused");
     case ReadinessState::LinkLost: return tr("Link lost");
     case ReadinessState::Done: return tr("Done");
+    case ReadinessState::EStopLatched: return tr("E-stop latched");
     }
     return {};
 }
@@ -65,7 +66,7 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
     default: break;
     }
     if (mode == MissionState::EStopped)
-        r.reasons << tr("e-stop latched (clear it to continue)");
+        r.reasons << tr("hold Clear e-stop to continue");
     if (in.requireRtkFixed && s.fixType != 6)
         r.reasons << (s.fixType == 5   ? tr("no RTK fix (RTK float)")
                       : s.fixType == 4 ? tr("no RTK fix (DGPS)")
@@ -79,7 +80,11 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
         r.reasons << tr("plan digests differ");
     if (s.battery_pct >= 0 && s.battery_pct < in.minBattery_pct)
         r.reasons << tr("battery low (%1 %)").arg(s.battery_pct, 0, 'f', 0);
-    r.state = r.reasons.isEmpty() ? ReadinessState::Ready : ReadinessState::NotReady;
+    // A latched e-stop is the state itself, not one reason among others: the operator must see
+    // at a glance that the robot was stopped and stays stopped.
+    r.state = mode == MissionState::EStopped ? ReadinessState::EStopLatched
+              : r.reasons.isEmpty()          ? ReadinessState::Ready
+                                             : ReadinessState::NotReady;
     return r;
 }
 

@@ -36,6 +36,7 @@
 #include <QShortcut>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QProgressBar>
 #include <QTest>
 #include <QVBoxLayout>
 
@@ -77,6 +78,7 @@ private slots:
     void readinessBarKeepsItsHeightWhateverItSays();
     void readinessReasons();
     void regressionStatusPanelDashesCrossTrackNotYetSent();
+    void regressionBandwidthOverTheBudgetSaysSo();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
@@ -97,6 +99,28 @@ void TestStationLive::regressionStatusPanelDashesCrossTrackNotYetSent()
     QCOMPARE(panel.valueText(QStringLiteral("crosstrack")), QStringLiteral("-1.2 cm"));
 }
 
+// Found looking at the demo: "7.83 of 5.0 KB/s" (157 %) showed as a plain full bar reading
+// "100 % of the radio budget".
+void TestStationLive::regressionBandwidthOverTheBudgetSaysSo()
+{
+    ui::live::StatusPanel panel;
+    auto* bar = panel.findChild<QProgressBar*>();
+    QVERIFY(bar);
+    RobotSnapshot s;
+    s.budget_Bps = 5000;
+    s.in_Bps = 2000;
+    s.out_Bps = 500;
+    panel.setSnapshot(s);
+    QCOMPARE(bar->text(), QStringLiteral("50 % of the radio budget"));
+    s.in_Bps = 7810;
+    s.out_Bps = 20;
+    panel.setSnapshot(s);
+    QVERIFY2(bar->text().contains(QStringLiteral("OVER the radio budget: 157 %")), qPrintable(bar->text()));
+    s.in_Bps = 1000;
+    panel.setSnapshot(s);
+    QVERIFY2(!bar->text().contains(QStringLiteral("OVER")), qPrintable(bar->text()));
+}
+
 void TestStationLive::readinessReasons()
 {
     ReadinessInputs in;
@@ -109,9 +133,11 @@ void TestStationLive::readinessReasons()
     in.fieldLoaded = true;
     in.fieldUploaded = true;
     const ReadinessReport r = evaluateReadiness(in);
-    QCOMPARE(r.state, ReadinessState::NotReady);
+    // Regression (found looking at the German demo after F1): a latched e-stop read "NOT READY",
+    // the latch one small reason among others. It is the state.
+    QCOMPARE(r.state, ReadinessState::EStopLatched);
     const QString all = r.reasons.join(QLatin1Char('|'));
-    QVERIFY2(all.contains(QStringLiteral("e-stop latched")) && all.contains(QStringLiteral("RTK float")) &&
+    QVERIFY2(all.contains(QStringLiteral("hold Clear e-stop to continue")) && all.contains(QStringLiteral("RTK float")) &&
                  all.contains(QStringLiteral("plan digests differ")) && all.contains(QStringLiteral("battery low (12 %)")),
              qPrintable(all));
     in.robot.missionState = int(MS::Idle);
@@ -139,8 +165,13 @@ void TestStationLive::readinessReasons()
     // The bar says it in words and a symbol, not only in colour.
     ui::live::ReadinessBar bar;
     bar.setReadiness(int(r.state), readinessName(r.state), r.reasons);
+    QVERIFY(bar.stateText().contains(QStringLiteral("E-STOP LATCHED")));
+    QVERIFY(bar.reasonsText().contains(QStringLiteral("hold Clear e-stop to continue")));
+    in.robot.missionState = int(MS::Idle);
+    in.digestsAgree = false;
+    const ReadinessReport notReady = evaluateReadiness(in);
+    bar.setReadiness(int(notReady.state), readinessName(notReady.state), notReady.reasons);
     QVERIFY(bar.stateText().contains(QStringLiteral("NOT READY")));
-    QVERIFY(bar.reasonsText().contains(QStringLiteral("e-stop latched")));
 }
 
 // Regression: the bar grew by 6 px whenever a reason wrapped to a second line or a state's
@@ -161,8 +192,7 @@ void TestStationLive::readinessBarKeepsItsHeightWhateverItSays()
     QVERIFY(height > 0);
     const QStringList longReasons{QStringLiteral("holding: a failsafe stopped the robot (see messages)"),
                                   QStringLiteral("no RTK fix (RTK float)"), QStringLiteral("battery low (12 %)")};
-    for (ReadinessState s : {ReadinessState::NotConnected, ReadinessState::NotReady, ReadinessState::Ready, ReadinessState::Running,
-                             ReadinessState::Paused, ReadinessState::LinkLost, ReadinessState::Done}) {
+    for (ReadinessState s : comms::station::kAllReadinessStates) {
         for (const QStringList& reasons : {QStringList{}, QStringList{QStringLiteral("picking up")}, longReasons}) {
             bar->setReadiness(int(s), readinessName(s), reasons);
             QCoreApplication::processEvents();
@@ -345,7 +375,7 @@ void TestStationLive::supervisesTheRealRobot()
     QCOMPARE(truth.speed, 0.0); // the wheels at zero, from the simulation truth
     QCOMPARE(truth.yawRate, 0.0);
     QTRY_VERIFY_WITH_TIMEOUT(commands->estopLatchedShown(), 2000);
-    QTRY_VERIFY_WITH_TIMEOUT(readiness->reasonsText().contains(QStringLiteral("e-stop latched")), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("E-STOP LATCHED")), 2000);
     qInfo("e-stop by %s: %s", active ? "F1" : "button", qPrintable(commands->outcomeText(QStringLiteral("estop"))));
 
     // Clear the e-stop, arm, and drive by hand: the wheels move while Up is held, stop on release

@@ -19,6 +19,7 @@
 #include "parkbot/ui/map/layer_list_widget.hpp"
 #include "parkbot/ui/map/map_layer.hpp"
 #include "parkbot/ui/map/map_view.hpp"
+#include "parkbot/ui/planning/plan_layers.hpp"
 #include "parkbot/ui/planning/planning_panel.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
 #include "process_run.hpp"
@@ -35,6 +36,11 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTabBar>
+#include <QLabel>
+#include <QProgressBar>
+#include <QDoubleSpinBox>
+#include <QComboBox>
+#include <QWheelEvent>
 #include <QTest>
 #include <QTranslator>
 
@@ -54,6 +60,8 @@ private slots:
     void demoRunsTheRealRobotOnTheMapAndRecordsIt();
     void regressionStationDestroyedWithoutStart();
     void regressionLiveCameraJudgesByTheRobotsRule();
+    void regressionOpeningAnotherFieldDropsTheOldPlan();
+    void regressionWheelOverAPanelDoesNotChangeItsNumbers();
 
 private:
     QTemporaryDir dir_;
@@ -195,6 +203,67 @@ void TestStationWindow::badFieldFileGivesAVisibleMessage()
     const QString text = events.last().at(1).toString();
     QVERIFY2(text.contains(QStringLiteral("broken.geojson")), qPrintable(text));
     QVERIFY(!s.planning()->canPlan());
+}
+
+// Found looking at the station as an operator: after opening a malformed field over a planned
+// one, the Result box still showed the old field's coverage, length, time and digest (unmarked)
+// and the progress bar 100 %, under "Cannot plan".
+void TestStationWindow::regressionOpeningAnotherFieldDropsTheOldPlan()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
+    QSignalSpy events(&s, &station::Station::stationEvent);
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+    QVERIFY(planned.wait(30000));
+    auto* coverage = s.planning()->findChild<QLabel*>(QStringLiteral("coverageValue"));
+    auto* progress = s.planning()->findChild<QProgressBar*>(QStringLiteral("progressBar"));
+    QVERIFY(coverage && progress);
+    QVERIFY(coverage->text().contains(QStringLiteral("%")));
+    QCOMPARE(progress->value(), progress->maximum());
+
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/f2c-strips.geojson")))); // opens, with problems
+    QVERIFY(!s.planning()->canPlan());
+    QVERIFY(!s.planning()->plan());
+    QCOMPARE(coverage->text(), QStringLiteral("–"));
+    QVERIFY(s.planning()->digest().isEmpty());
+    QCOMPARE(progress->value(), 0);
+    QVERIFY(!s.planning()->pathLayer()->isVisible() || s.planning()->pathLayer()->boundingRect().isEmpty());
+    // The message log says the file has problems, as a warning (it used to be a plain "Opened").
+    bool warned = false;
+    for (const QList<QVariant>& e : events)
+        warned = warned || (e.at(1).toString().contains(QStringLiteral("f2c-strips.geojson: it has problems")) && e.at(0).toInt() <= 4); // MAV_SEVERITY_WARNING or worse
+    QVERIFY(warned);
+}
+
+// Found looking at the station as an operator: turning the wheel to scroll the Planning dock
+// changed the speed box that came under the pointer (0.50 -> 0.30 -> 0.05 m/s).
+void TestStationWindow::regressionWheelOverAPanelDoesNotChangeItsNumbers()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    auto* speed = s.planning()->findChild<QDoubleSpinBox*>(QStringLiteral("speedSpin"));
+    auto* pattern = s.planning()->findChild<QComboBox*>(QStringLiteral("patternCombo"));
+    QVERIFY(speed && pattern);
+    QCOMPARE(speed->focusPolicy(), Qt::StrongFocus); // the wheel does not hand it the focus
+    const auto wheel = [](QWidget* w) {
+        const QPointF at(w->width() / 2.0, w->height() / 2.0);
+        QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(w, &e);
+    };
+    s.planning()->setFocus();
+    const double before = speed->value();
+    const int patternBefore = pattern->currentIndex();
+    wheel(speed);
+    wheel(pattern);
+    QCOMPARE(speed->value(), before);
+    QCOMPARE(pattern->currentIndex(), patternBefore);
+    // With the focus in it (clicked or tabbed to), the wheel sets it as usual.
+    speed->setFocus();
+    QTRY_VERIFY(speed->hasFocus());
+    wheel(speed);
+    QVERIFY(speed->value() < before);
 }
 
 void TestStationWindow::settingsPersistRecentFilesUnitsAndLayers()

@@ -27,6 +27,7 @@ Look lookOf(ReadinessState s)
     case ReadinessState::Paused: return {"\u275A\u275A", QColor(255, 200, 0), Qt::black};  // ❚❚
     case ReadinessState::LinkLost: return {"\u26A0", QColor(255, 120, 0), Qt::black};      // ⚠
     case ReadinessState::Done: return {"\u25A0", QColor(30, 30, 30), Qt::white};           // ■
+    case ReadinessState::EStopLatched: return {"\u2716", QColor(200, 0, 0), Qt::white};   // ✖
     }
     return {"?", Qt::black, Qt::white};
 }
@@ -60,8 +61,7 @@ ReadinessBar::ReadinessBar(QWidget* parent)
     // keeps the size of its largest state (the symbols come from fallback fonts of their own
     // heights) and the reasons keep room for two lines.
     QSize largest;
-    for (ReadinessState s : {ReadinessState::NotConnected, ReadinessState::NotReady, ReadinessState::Ready,
-                             ReadinessState::Running, ReadinessState::Paused, ReadinessState::LinkLost, ReadinessState::Done}) {
+    for (ReadinessState s : comms::station::kAllReadinessStates) {
         state_->setText(QStringLiteral("%1 %2").arg(QString::fromUtf8(lookOf(s).symbol),
                                                    comms::station::readinessName(s).toUpper()));
         largest = largest.expandedTo(state_->sizeHint());

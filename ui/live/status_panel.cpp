@@ -10,6 +10,9 @@
 #include <QLabel>
 #include <QProgressBar>
 
+#include <algorithm>
+#include <cmath>
+
 namespace parkbot::ui::live {
 
 namespace {
@@ -154,7 +157,14 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
                          .arg(s.out_Bps / 1000, 0, 'f', 2)
                          .arg(total / 1000, 0, 'f', 2)
                          .arg(s.budget_Bps / 1000, 0, 'f', 1));
-    bandwidth_->setValue(std::min(100, int(100 * total / s.budget_Bps)));
+    const int percent = s.budget_Bps > 0 ? int(std::lround(100 * total / s.budget_Bps)) : 0;
+    bandwidth_->setValue(std::clamp(percent, 0, 100));
+    // Over the budget the bar cannot grow further, so it says so in words (and in colour).
+    const bool over = percent > 100;
+    bandwidth_->setFormat(over ? tr("\u26A0 OVER the radio budget: %1 % (lower the stream rates)").arg(percent)
+                               : tr("%p % of the radio budget"));
+    bandwidth_->setStyleSheet(over ? QStringLiteral("QProgressBar::chunk { background: #c04000; } QProgressBar { font-weight: bold; }")
+                                   : QString());
     robotDigest_ = s.robotDigest;
     showDigest();
 }

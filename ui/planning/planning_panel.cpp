@@ -327,6 +327,27 @@ void PlanningPanel::setField(std::optional<Field> field)
     markStale();
 }
 
+void PlanningPanel::discardPlan()
+{
+    if (isPlanning())
+        worker_->cancel(); // its outcome no longer matters: a new plan supersedes it
+    const bool hadPlan = plan_ != nullptr;
+    plan_.reset();
+    plannedField_.reset();
+    stale_ = false;
+    startGeo_.reset();
+    applyScene(PlanScene{});
+    warningsList_->clear();
+    for (QLabel* value : {coverage_, areaCoverage_, length_, lowerBound_, turns_, eta_, planTime_})
+        value->setText(QStringLiteral("–"));
+    digest_->clear();
+    progress_->setValue(0);
+    status_->clear();
+    if (hadPlan)
+        emit planStale();
+    updateControls();
+}
+
 void PlanningPanel::setFieldUnavailable(const QString& reason)
 {
     field_.reset();

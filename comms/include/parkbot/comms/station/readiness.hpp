@@ -1,6 +1,6 @@
 #pragma once
 // Whether the robot may be started, in one line the operator reads at a glance: Not connected /
-// Not ready (with every reason) / Ready / Running / Paused / Link lost / Done. A pure function of
+// Not ready (with every reason) / Ready / Running / Paused / Link lost / Done / E-stop latched. A pure function of
 // what the station knows (evaluateReadiness), and a QObject that re-evaluates it when an input
 // changes and says so only when the line changes.
 
@@ -12,7 +12,11 @@
 
 namespace parkbot::comms::station {
 
-enum class ReadinessState { NotConnected, NotReady, Ready, Running, Paused, LinkLost, Done };
+enum class ReadinessState { NotConnected, NotReady, Ready, Running, Paused, LinkLost, Done, EStopLatched };
+inline constexpr ReadinessState kAllReadinessStates[] = {ReadinessState::NotConnected, ReadinessState::NotReady,
+                                                         ReadinessState::Ready,        ReadinessState::Running,
+                                                         ReadinessState::Paused,       ReadinessState::LinkLost,
+                                                         ReadinessState::Done,         ReadinessState::EStopLatched};
 
 struct ReadinessInputs {
     bool linkOpen = false;

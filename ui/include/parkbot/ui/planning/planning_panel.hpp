@@ -89,6 +89,9 @@ public slots:
     void setField(std::optional<parkbot::Field> field);
     /// No plannable field: Plan is disabled and reason shown (e.g. the editor's first problem).
     void setFieldUnavailable(const QString& reason);
+    /// Forgets the plan, its results, layers and start point: another field was opened, so the
+    /// last plan is not a stale plan of this field but no plan of it at all.
+    void discardPlan();
     void startPlanning();
     void cancelPlanning();
     /// Arms the start tool on the attached map (the next click sets the start).
