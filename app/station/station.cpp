@@ -24,6 +24,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLayout>
+#include <QScreen>
 #include <QHash>
 #include <QLabel>
 #include <QMenu>
@@ -357,7 +359,8 @@ void Station::arrangeDocks()
     // and the planning results fit at 460 px; the field check and camera at 300.
     window_->resizeDocks({problems, planning}, {300, 470}, Qt::Horizontal);
     window_->resizeDocks({dock("dockMessages")}, {130}, Qt::Vertical);
-    window_->resizeDocks({planning, commands}, {640, 220}, Qt::Vertical);
+    // The commands get room for the e-stop and upload, arm, start and pause at 768 px.
+    window_->resizeDocks({planning, commands}, {520, 340}, Qt::Vertical);
     window_->keepDockTabTitlesWhole();
 }
 
@@ -377,7 +380,13 @@ bool Station::start(QString* error)
     const QString background = options_.background.isNull() || options_.background.isEmpty() ? window_->backgroundSpec() : options_.background;
     if (!background.isEmpty())
         setBackground(background);
-    if (window_->restoreLayout())
+    const bool restored = window_->restoreLayout();
+    // Never larger than the screen: on a 1366 x 768 field laptop the window came up 808 px tall,
+    // its status bar (coverage, ETA, link signing) below the screen's edge.
+    window_->layout()->activate(); // its minimum from the docks as arranged, not as first added
+    if (const QScreen* screen = window_->screen())
+        window_->resize(window_->size().boundedTo(screen->availableGeometry().size()));
+    if (restored)
         window_->show();
     else
         window_->showMaximized();

@@ -167,7 +167,9 @@ void StationLive::buildPanels()
     top->addWidget(estop);
     window_.addToolBarBreak(Qt::TopToolBarArea);
     window_.addToolBar(Qt::TopToolBarArea, top);
-    connect(estop, &QPushButton::clicked, &live_->run(), &comms::station::RunController::estop);
+    // On press, as the Commands panel's: a click waits for the release, and a hand that slides
+    // off the button would never send it.
+    connect(estop, &QPushButton::pressed, &live_->run(), &comms::station::RunController::estop);
     connect(&live_->readiness(), &comms::station::Readiness::changed, readiness_, &ui::live::ReadinessBar::setReadiness);
     readiness_->setReadiness(int(live_->readiness().report().state), comms::station::readinessName(live_->readiness().report().state),
                              live_->readiness().report().reasons);
@@ -179,6 +181,7 @@ void StationLive::buildPanels()
     // would die with its dock being closed, and two would make F1 ambiguous).
     if (QShortcut* own = commands_->estopShortcut())
         own->setEnabled(false);
+    commands_->setCompactEStop(true); // the big one is beside the readiness line
     auto* f1 = new QShortcut(QKeySequence(Qt::Key_F1), &window_);
     f1->setContext(Qt::ApplicationShortcut);
     f1->setObjectName(QStringLiteral("estopShortcut"));

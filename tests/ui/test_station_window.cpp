@@ -41,6 +41,8 @@
 #include <QDoubleSpinBox>
 #include <QComboBox>
 #include <QWheelEvent>
+#include <QPushButton>
+#include <QScreen>
 #include <QTest>
 #include <QTranslator>
 
@@ -62,6 +64,7 @@ private slots:
     void regressionLiveCameraJudgesByTheRobotsRule();
     void regressionOpeningAnotherFieldDropsTheOldPlan();
     void regressionWheelOverAPanelDoesNotChangeItsNumbers();
+    void regressionToolbarEStopActsOnPress();
 
 private:
     QTemporaryDir dir_;
@@ -264,6 +267,26 @@ void TestStationWindow::regressionWheelOverAPanelDoesNotChangeItsNumbers()
     QTRY_VERIFY(speed->hasFocus());
     wheel(speed);
     QVERIFY(speed->value() < before);
+}
+
+// The always-visible e-stop beside the readiness line sent its command on release (clicked),
+// the Commands panel's on press: a hand that presses and slides off never stopped the robot.
+// It acts on press now, and the window is never taller than the screen.
+void TestStationWindow::regressionToolbarEStopActsOnPress()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    if (const QScreen* screen = s.window()->screen())
+        QVERIFY(s.window()->height() <= screen->availableGeometry().height());
+    auto* estop = s.window()->findChild<QPushButton*>(QStringLiteral("estopToolbarButton"));
+    QVERIFY(estop);
+    QSignalSpy sent(&s.live()->live().run(), &comms::station::RunController::commandChanged);
+    QTest::mousePress(estop, Qt::LeftButton);
+    QVERIFY(!sent.isEmpty()); // no robot: the command fails at once, but it was sent on the press
+    QCOMPARE(sent.first().at(0).toString(), QStringLiteral("estop"));
+    QTest::mouseRelease(estop, Qt::LeftButton);
+    QCOMPARE(sent.size(), 1); // and not a second time on the release
 }
 
 void TestStationWindow::settingsPersistRecentFilesUnitsAndLayers()

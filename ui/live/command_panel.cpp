@@ -136,6 +136,15 @@ QString CommandPanel::outcomeText(const QString& key) const
     return l ? l->text() : QString();
 }
 
+void CommandPanel::setCompactEStop(bool compact)
+{
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * (compact ? 1.3 : 2.0));
+    f.setBold(true);
+    estop_->setFont(f);
+    estop_->setMinimumHeight(compact ? 44 : 72);
+}
+
 bool CommandPanel::estopLatchedShown() const { return !latched_->isHidden(); }
 
 void CommandPanel::showCommand(const QString& key, int state, int attempts, double latency_ms, const QString& detail)

@@ -37,6 +37,9 @@ public:
     QString outcomeText(const QString& key) const;
     bool estopLatchedShown() const;
     QShortcut* estopShortcut() const { return shortcut_; }
+    /// A window with its own always-visible e-stop makes this one a second: a normal-height red
+    /// button then, so the run commands below it fit a 768 px screen's dock.
+    void setCompactEStop(bool compact);
 
 public slots:
     /// RunController::commandChanged
