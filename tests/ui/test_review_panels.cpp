@@ -10,7 +10,9 @@
 #include "parkbot/ui/review/compare_trials_widget.hpp"
 #include "parkbot/ui/review/detections_review_list.hpp"
 #include "parkbot/ui/review/review_chart_view.hpp"
+#include "parkbot/ui/review/review_panels.hpp"
 #include "parkbot/ui/review/review_plots_panel.hpp"
+#include "parkbot/ui/review/review_window.hpp"
 #include "parkbot/ui/review/review_series.hpp"
 #include "parkbot/ui/review/review_truth_editor.hpp"
 #include "parkbot/ui/review/trial_figures_widget.hpp"
@@ -212,6 +214,7 @@ private slots:
     void notesAndGroundTruthAreWritten();
     void readOnlyStoreCannotSave();
     void compareShowsBothTrials();
+    void regressionReviewWindowFitsALaptopScreen();
 
 private:
     QTemporaryDir dir_;
@@ -588,4 +591,22 @@ void TestReviewPanels::compareShowsBothTrials()
 }
 
 QTEST_MAIN(TestReviewPanels)
+// Found looking at the review on a 1366 x 768 screen: the window's minimum width was 1463 px
+// (1568 in German), so the Plots dock was cut off at the right. The replay controls took 880 px
+// on one row; the clock time and the jump box are on a second row now.
+void TestReviewPanels::regressionReviewWindowFitsALaptopScreen()
+{
+    SqliteTrialStore store(path_.toStdString(), SqliteStoreOptions{.readOnly = true});
+    ReviewWindow w(store);
+    addStandardReviewPanels(w, nullptr);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.minimumSizeHint().width() <= 1366 && w.minimumSize().width() <= 1366,
+             qPrintable(QStringLiteral("minimum width %1").arg(std::max(w.minimumSizeHint().width(), w.minimumSize().width()))));
+    qInfo("review window minimum width %d px", std::max(w.minimumSizeHint().width(), w.minimumSize().width()));
+    w.resize(1366, 740);
+    QTest::qWait(20);
+    QCOMPARE(w.width(), 1366);
+}
+
 #include "test_review_panels.moc"

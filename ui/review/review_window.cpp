@@ -168,8 +168,13 @@ QWidget* ReviewWindow::buildReplay()
     clockTime_->setObjectName(QStringLiteral("clockTimeLabel"));
     clockTime_->setToolTip(tr("The local time of day at the replay time"));
     clockTime_->setMinimumWidth(clockTime_->fontMetrics().horizontalAdvance(tr("at %1").arg(QStringLiteral("00:00:00"))) + 10);
-    controls->addWidget(clockTime_);
     controls->addStretch(1);
+    // The clock time and the jump box on a row of their own: on one row with the big time the
+    // replay side alone needed about 880 px, and the window 1463 px (1568 in German), wider than
+    // a 1366 px field laptop.
+    auto* controls2 = new QHBoxLayout;
+    controls2->addWidget(clockTime_);
+    controls2->addStretch(1);
 
     auto* jumpLabel = new QLabel(tr("Go to"), side);
     jump_ = new QLineEdit(side);
@@ -179,9 +184,10 @@ QWidget* ReviewWindow::buildReplay()
     jump_->setMinimumWidth(jump_->fontMetrics().horizontalAdvance(QStringLiteral("00:00:00.0")) + 24);
     jumpLabel->setBuddy(jump_);
     connect(jump_, &QLineEdit::returnPressed, this, [this] { jumpToText(jump_->text()); });
-    controls->addWidget(jumpLabel);
-    controls->addWidget(jump_);
+    controls2->addWidget(jumpLabel);
+    controls2->addWidget(jump_);
     v->addLayout(controls);
+    v->addLayout(controls2);
 
     ReplayClock* c = replay_->clock();
     connect(c, &ReplayClock::timeChanged, this, &ReviewWindow::updateTime);
