@@ -649,6 +649,14 @@
         <source>Opened %1: it has problems (Field check lists them); it cannot be planned</source>
         <translation>%1 geöffnet: es hat Probleme (die Feldprüfung listet sie); es kann nicht geplant werden</translation>
     </message>
+    <message>
+        <source>&amp;Reset panel layout</source>
+        <translation>Bereiche &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Every panel back, docked where it was at the first start</source>
+        <translation>Alle Bereiche wieder da, angedockt wie beim ersten Start</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>

@@ -649,6 +649,14 @@
         <source>Opened %1: it has problems (Field check lists them); it cannot be planned</source>
         <translation>Abierto %1: tiene problemas (la comprobación del campo los lista); no se puede planificar</translation>
     </message>
+    <message>
+        <source>&amp;Reset panel layout</source>
+        <translation>&amp;Restablecer paneles</translation>
+    </message>
+    <message>
+        <source>Every panel back, docked where it was at the first start</source>
+        <translation>Todos los paneles de vuelta, acoplados como en el primer inicio</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>

@@ -162,6 +162,10 @@ void Station::buildMenus()
         fieldMenu->addAction(a);
 
     QMenu* view = window_->viewMenu();
+    window_->panelsMenu()->addSeparator();
+    QAction* resetLayout = window_->panelsMenu()->addAction(tr("&Reset panel layout"), this, &Station::resetPanelLayout);
+    resetLayout->setObjectName(QStringLiteral("actionResetPanelLayout"));
+    resetLayout->setToolTip(tr("Every panel back, docked where it was at the first start"));
     QAction* fit = new QAction(tr("&Fit to field"), this);
     fit->setObjectName(QStringLiteral("actionFitField"));
     fit->setShortcut(QKeySequence(Qt::Key_Home));
@@ -324,6 +328,15 @@ void Station::openRecordedRing(const QList<GeoPoint>& ring)
         state.boundary.push_back(frame.toLocal2(g));
     if (editor_->loadState(state, tr("a boundary recorded by driving")))
         report(kInfo, tr("The recorded boundary (%n points) is open in the field editor: check it and save it", nullptr, int(ring.size())));
+}
+
+void Station::resetPanelLayout()
+{
+    for (QDockWidget* w : window_->findChildren<QDockWidget*>()) {
+        w->setFloating(false);
+        w->show();
+    }
+    arrangeDocks();
 }
 
 void Station::arrangeDocks()

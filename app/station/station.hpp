@@ -82,6 +82,8 @@ private:
     void buildPart1();
     void buildMenus();
     void arrangeDocks();
+    /// View > Panels > Reset panel layout: every panel shown, docked and arranged as at the first start.
+    void resetPanelLayout();
     void openDatabase();
     void report(int severity, const QString& text);
     void showFieldLibrary();

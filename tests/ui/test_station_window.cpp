@@ -25,6 +25,7 @@
 #include "process_run.hpp"
 #include "test_data.hpp"
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QJsonDocument>
@@ -65,6 +66,7 @@ private slots:
     void regressionOpeningAnotherFieldDropsTheOldPlan();
     void regressionWheelOverAPanelDoesNotChangeItsNumbers();
     void regressionToolbarEStopActsOnPress();
+    void resetPanelLayoutBringsEveryPanelBack();
 
 private:
     QTemporaryDir dir_;
@@ -287,6 +289,30 @@ void TestStationWindow::regressionToolbarEStopActsOnPress()
     QCOMPARE(sent.first().at(0).toString(), QStringLiteral("estop"));
     QTest::mouseRelease(estop, Qt::LeftButton);
     QCOMPARE(sent.size(), 1); // and not a second time on the release
+}
+
+// Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
+// and bringing them back took seven ticks in View > Panels. One action restores the layout.
+void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    const QList<QDockWidget*> docks = s.window()->findChildren<QDockWidget*>();
+    QVERIFY(docks.size() >= 8);
+    for (QDockWidget* d : docks)
+        d->close();
+    docks.first()->show();
+    docks.first()->setFloating(true);
+    auto* reset = s.window()->findChild<QAction*>(QStringLiteral("actionResetPanelLayout"));
+    QVERIFY(reset);
+    QVERIFY(s.window()->panelsMenu()->actions().contains(reset));
+    reset->trigger();
+    for (QDockWidget* d : docks) {
+        QVERIFY2(!d->isHidden(), qPrintable(d->objectName()));
+        QVERIFY2(!d->isFloating(), qPrintable(d->objectName()));
+    }
+    QCOMPARE(s.window()->dockWidgetArea(s.window()->findChild<QDockWidget*>(QStringLiteral("dockCommands"))), Qt::RightDockWidgetArea);
 }
 
 void TestStationWindow::settingsPersistRecentFilesUnitsAndLayers()
