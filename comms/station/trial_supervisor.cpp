@@ -42,6 +42,9 @@ TrialSupervisor::TrialSupervisor(link::MavlinkLink& link, TrialRequest request, 
     summary_.waypoints = plan_.waypoints_local.size();
     summary_.freeCells = plan_.report.free_cells;
     connect(&directory_, &vehicle::VehicleDirectory::vehicleAppeared, this, &TrialSupervisor::onVehicle);
+    // The link's own trouble (a serial device that cannot be opened, retried every second) is
+    // what explains a robot that never answers.
+    connect(&link_, &link::MavlinkLink::problem, this, [this](const QString& m) { lastLinkProblem_ = m; });
     ticker_.setInterval(kTick_ms);
     connect(&ticker_, &QTimer::timeout, this, &TrialSupervisor::tick);
 }
@@ -202,7 +205,9 @@ void TrialSupervisor::tick()
         return fail(QStringLiteral("the trial took longer than %1 s").arg(request_.maxWall_s));
     if (stage_ == Stage::WaitingForRobot) {
         if (inStage_s > request_.robotWait_s)
-            fail(QStringLiteral("no robot heartbeat within %1 s on %2").arg(request_.robotWait_s).arg(link_.describe()));
+            fail(QStringLiteral("no robot heartbeat within %1 s on %2%3")
+                     .arg(request_.robotWait_s)
+                     .arg(link_.describe(), lastLinkProblem_.isEmpty() ? QString() : QStringLiteral(" (link: %1)").arg(lastLinkProblem_)));
         return;
     }
     if (vehicle_ && double(sinceRobot_.elapsed()) / 1000.0 > request_.robotLostLimit_s)

@@ -227,6 +227,18 @@ void TestCliTrial::noRobotOnTheLink()
     QCOMPARE(r.exitCode, 3);
     QVERIFY2(r.err.contains(QStringLiteral("waiting for the robot: no robot heartbeat within 1 s on udp://:%1").arg(port).toUtf8()),
              r.err.constData());
+
+    // Found by a bad-input audit: a serial device that does not exist only said "waiting for the
+    // robot" until the wait ran out; the failure now names the link's own trouble.
+    const auto serial = test::runParkbot({QStringLiteral("trial"), test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")),
+                                          QStringLiteral("--link"), QStringLiteral("serial:///dev/parkbot-no-such-radio"),
+                                          QStringLiteral("--robot-wait"), QStringLiteral("1"), QStringLiteral("--db"),
+                                          dir.filePath(QStringLiteral("s.db"))},
+                                         30000);
+    QCOMPARE(serial.exitCode, 3);
+    QVERIFY2(serial.err.contains("no robot heartbeat within 1 s on serial:///dev/parkbot-no-such-radio")
+                 && serial.err.contains("(link: ") && serial.err.contains("cannot open"),
+             serial.err.constData());
 }
 
 void TestCliTrial::badInputIsRefused()

@@ -97,6 +97,7 @@ private:
     void finish(bool ok);
 
     link::MavlinkLink& link_;
+    QString lastLinkProblem_; ///< the link's last problem() message, for a robot that never answers
     TrialRequest request_;
     Field robotField_;
     planning::CoveragePlan plan_;
