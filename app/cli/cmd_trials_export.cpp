@@ -85,12 +85,14 @@ int importTrial(const QStringList& args)
                        {QStringLiteral("frames"), qint64(r.frames)},
                        {QStringLiteral("poses"), qint64(r.poses)}});
         else
-            progress(QStringLiteral("trial %1: %2 frames, %3 poses, %4 events imported (%5 damaged records skipped)")
+            progress(QStringLiteral("trial %1: %2 frames, %3 poses, %4 events imported (%5 damaged records skipped%6)")
                          .arg(r.trialId)
                          .arg(r.frames)
                          .arg(r.poses)
                          .arg(r.events)
-                         .arg(r.crcErrors));
+                         .arg(r.crcErrors)
+                         .arg(r.implausibleTimes ? QStringLiteral(", %1 with an impossible time stamp").arg(r.implausibleTimes)
+                                                 : QString()));
         return kExitOk;
     } catch (const Error& e) {
         return fail(command, QString::fromUtf8(e.what()));

@@ -18,6 +18,7 @@
 #include <QTest>
 
 #include <limits>
+#include <random>
 #include <set>
 
 using namespace parkbot;
@@ -71,6 +72,7 @@ private slots:
     void regressionExportOverTheDatabaseIsRefused();
     void regressionFailedExportLeavesNoFile();
     void regressionReadingCommandsLeaveTheDatabaseAlone();
+    void regressionRandomBytesAreNoTlog();
     void badInputIsRefused();
 
 private:
@@ -319,6 +321,47 @@ void TestRecordsExport::regressionReadingCommandsLeaveTheDatabaseAlone()
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("empty.db") && r.err.contains("the file is empty"), r.err.constData());
     QCOMPARE(QFileInfo(empty).size(), 0);
+}
+
+// Found by a bad-input audit: 200 KB of random bytes imported as a "completed" trial of 3 frames
+// that started in the year 249192 and ended before it began; a tlog whose first time stamp was
+// zeroed made a trial that started in 1970.
+void TestRecordsExport::regressionRandomBytesAreNoTlog()
+{
+    const QString noise = dir_.filePath(QStringLiteral("noise.tlog"));
+    {
+        std::mt19937 rng(7);
+        QByteArray bytes(200000, '\0');
+        for (char& c : bytes)
+            c = static_cast<char>(rng() & 0xFF);
+        QFile f(noise);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    }
+    const QString db = dir_.filePath(QStringLiteral("imports.db"));
+    auto r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("import"), noise, QStringLiteral("--db"), db});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("noise.tlog") && (r.err.contains("no MAVLink frame") || r.err.contains("not a tlog")), r.err.constData());
+
+    // A real export with its first record's time stamp zeroed: that record goes, the rest imports.
+    const QString tlog = dir_.filePath(QStringLiteral("zeroed.tlog"));
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("export"), QString::number(trial_), QStringLiteral("--format"),
+                          QStringLiteral("tlog"), QStringLiteral("--out"), tlog, QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 0);
+    {
+        QFile f(tlog);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        f.write(QByteArray(8, '\0'));
+    }
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("import"), tlog, QStringLiteral("--db"), db, QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.isEmpty() || !r.err.contains("error"), r.err.constData());
+    const QJsonObject o = lastJson(r.out);
+    QCOMPARE(o.value(QLatin1String("frames")).toInteger(), counts_.frames - 1);
+    records::SqliteTrialStore store(db.toStdString(), {true});
+    const auto row = store.trial(o.value(QLatin1String("trial_id")).toInteger());
+    QVERIFY(row);
+    QVERIFY2(row->startedUtc.rfind("20", 0) == 0 && row->startedUtc >= std::string("2026"), row->startedUtc.c_str());
 }
 
 void TestRecordsExport::badInputIsRefused()

@@ -15,9 +15,11 @@ struct TlogImport {
     TrialId trialId = 0;
     std::int64_t frames = 0, poses = 0, events = 0;
     std::int64_t crcErrors = 0, bytesSkipped = 0; ///< damaged records skipped
+    std::int64_t implausibleTimes = 0; ///< records dropped for a time stamp outside 2000..now
 };
 
-/// Throws parkbot::Error naming the file when it cannot be read or holds no MAVLink frame.
+/// Throws parkbot::Error naming the file when it cannot be read, holds no MAVLink frame with a
+/// plausible time stamp, or more damaged records than good ones (random bytes frame by chance).
 TlogImport importTlog(TrialStore& store, const std::string& path, const std::string& softwareVersion);
 
 } // namespace parkbot::records::mavlink_rows
