@@ -9,5 +9,6 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/parser.cpp
   ${CMAKE_CURRENT_LIST_DIR}/signing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tlog.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/statustext_chunks.cpp
 )
 target_link_libraries(parkbot_comms PUBLIC OpenSSL::Crypto nlohmann_json::nlohmann_json)

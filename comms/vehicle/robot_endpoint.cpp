@@ -1,6 +1,7 @@
 #include "parkbot/comms/vehicle/robot_endpoint.hpp"
 
 #include "parkbot/comms/link/mavlink_link.hpp"
+#include "parkbot/comms/mavlink/statustext_chunks.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -38,11 +39,11 @@ RobotEndpoint::RobotEndpoint(link::MavlinkLink& link, mavlink::msg::Heartbeat ow
 
 void RobotEndpoint::statusText(std::uint8_t severity, const QString& text)
 {
-    mavlink::msg::Statustext s;
-    s.severity = severity;
     const QByteArray utf8 = text.toUtf8();
-    std::memcpy(s.text.data(), utf8.constData(), std::min<std::size_t>(s.text.size(), static_cast<std::size_t>(utf8.size())));
-    link_.send(s);
+    if (++statusTextId_ == 0) // 0 means "not chunked"
+        statusTextId_ = 1;
+    for (const auto& m : mavlink::chunkStatusText(severity, utf8.toStdString(), statusTextId_))
+        link_.send(m);
 }
 
 } // namespace parkbot::comms::vehicle

@@ -12,6 +12,7 @@ VehicleSession::VehicleSession(link::MavlinkLink& link, std::uint8_t sysid, std:
     : QObject(parent), link_(link), sysid_(sysid), compid_(compid), commands_(link, sysid, compid, this),
       missions_(link, sysid, compid, this)
 {
+    clock_.start();
     connect(&link_, &link::MavlinkLink::frameReceived, this, &VehicleSession::onFrame);
 }
 
@@ -38,7 +39,9 @@ void VehicleSession::onFrame(const mavlink::Frame& f)
     } else if (const auto mc = mavlink::decode<msg::MissionCurrent>(f)) {
         emit missionCurrent(*mc);
     } else if (const auto st = mavlink::decode<msg::Statustext>(f)) {
-        emit statusText(st->severity, QString::fromUtf8(mavlink::toString(st->text).c_str()));
+        // Long texts come in chunks (id, chunk_seq): joined before anyone sees them.
+        for (const auto& t : statusTexts_.add(*st, static_cast<double>(clock_.elapsed()) * 1e-3))
+            emit statusText(t.severity, QString::fromUtf8(t.text.data(), static_cast<qsizetype>(t.text.size())));
     }
 }
 

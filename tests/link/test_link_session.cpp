@@ -80,6 +80,13 @@ void TestLinkSession::stationFindsCommandsAndWatchesRobot()
     robot.statusText(6, QStringLiteral("Parkbot ready"));
     QTRY_COMPARE_WITH_TIMEOUT(texts.count(), 1, 2000);
     QCOMPARE(texts.front().at(1).toString(), QStringLiteral("Parkbot ready"));
+    // Longer than STATUSTEXT's 50 bytes: chunked by the robot, joined by the session (it was cut).
+    const QString longText = QStringLiteral("pickup: still trash in view after attempt 1, raking again \u2026 (m\u00e4h)");
+    QVERIFY(longText.toUtf8().size() > 50);
+    robot.statusText(4, longText);
+    QTRY_COMPARE_WITH_TIMEOUT(texts.count(), 2, 2000);
+    QCOMPARE(texts.at(1).at(1).toString(), longText);
+    QCOMPARE(texts.at(1).at(0).toInt(), 4);
 
     // Commands through the session; the state follows the robot's next heartbeat.
     std::optional<CommandOutcome> armed;

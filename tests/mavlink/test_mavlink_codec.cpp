@@ -4,12 +4,14 @@
 #include "parkbot/comms/mavlink/frame.hpp"
 #include "parkbot/comms/mavlink/parser.hpp"
 #include "parkbot/comms/mavlink/registry.hpp"
+#include "parkbot/comms/mavlink/statustext_chunks.hpp"
 #include "parkbot/comms/mavlink/tlog.hpp"
 #include "parkbot/core/error.hpp"
 
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cstring>
 #include <random>
 
 using namespace parkbot::comms::mavlink;
@@ -35,6 +37,62 @@ std::vector<Parser::Parsed> parseAll(Parser& p, const std::vector<std::uint8_t>&
 class TestMavlinkCodec : public QObject {
     Q_OBJECT
 private slots:
+    // Found looking at the station: robot messages were cut at STATUSTEXT's 50 bytes ("pickup:
+    // still trash in view after attempt 1, rakin"). Long texts go in MAVLink 2 chunks now.
+    void regressionLongStatusTextsGoInChunks()
+    {
+        std::mt19937 rng(2026);
+        const std::vector<std::string> alphabet{"a", "b", " ", ":", "0", "\u00e4", "\u2026", "\u26a0"}; // 1-3 byte UTF-8
+        for (int trial = 0; trial < 300; ++trial) {
+            std::string text;
+            const int length = std::uniform_int_distribution<int>(0, 330)(rng);
+            while (static_cast<int>(text.size()) < length)
+                text += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+            const auto chunks = chunkStatusText(4, text, 77);
+            QVERIFY(!chunks.empty());
+            if (text.size() <= 50) {
+                QCOMPARE(chunks.size(), std::size_t(1));
+                QCOMPARE(chunks[0].id, std::uint16_t(0));
+            } else {
+                QCOMPARE(chunks.size(), text.size() / 50 + 1); // an empty last chunk after a multiple of 50
+                for (std::size_t i = 0; i < chunks.size(); ++i) {
+                    QCOMPARE(chunks[i].id, std::uint16_t(77));
+                    QCOMPARE(chunks[i].chunk_seq, std::uint8_t(i));
+                }
+            }
+            // Through the wire format and back, then joined.
+            StatusTextAssembler joiner;
+            std::vector<StatusTextAssembler::Text> got;
+            Sender sender;
+            for (const auto& c : chunks) {
+                const auto parsed = decode<msg::Statustext>(encode(c, sender));
+                QVERIFY(parsed.has_value());
+                for (auto& t : joiner.add(*parsed, 1.0))
+                    got.push_back(t);
+            }
+            QCOMPARE(got.size(), std::size_t(1));
+            QCOMPARE(got[0].severity, std::uint8_t(4));
+            QCOMPARE(got[0].text, text);
+        }
+        // A lost middle chunk shows as an ellipsis; a lost last chunk is given up after kStale_s.
+        const std::string text(120, 'x');
+        auto chunks = chunkStatusText(6, text, 9);
+        QCOMPARE(chunks.size(), std::size_t(3));
+        StatusTextAssembler joiner;
+        QVERIFY(joiner.add(chunks[0], 0.0).empty());
+        const auto joined = joiner.add(chunks[2], 0.1);
+        QCOMPARE(joined.size(), std::size_t(1));
+        QCOMPARE(joined[0].text, std::string(50, 'x') + "\u2026" + std::string(20, 'x'));
+        QVERIFY(joiner.add(chunks[0], 1.0).empty());
+        msg::Statustext later;
+        later.severity = 6;
+        std::memcpy(later.text.data(), "next", 4);
+        const auto flushed = joiner.add(later, 1.0 + StatusTextAssembler::kStale_s + 0.1);
+        QCOMPARE(flushed.size(), std::size_t(2));
+        QCOMPARE(flushed[0].text, std::string(50, 'x') + "\u2026");
+        QCOMPARE(flushed[1].text, std::string("next"));
+    }
+
     void crcKnownValue()
     {
         // CRC-16/MCRF4XX check value of "123456789" is 0x6F91.

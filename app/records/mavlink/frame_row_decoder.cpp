@@ -171,13 +171,9 @@ FrameRowDecoder::Result FrameRowDecoder::decode(const comms::mavlink::Frame& f, 
         truth.notes = t->live ? "live" : (t->mission_done ? "end of trial: mission done" : "end of trial: simulation ended first");
         out.groundTruth.push_back(truth);
     } else if (auto s = as<msg::Statustext>(f)) {
-        std::string text;
-        for (char ch : s->text) {
-            if (ch == 0)
-                break;
-            text.push_back(ch);
-        }
-        out.events.push_back({t_us, "status", s->severity, text});
+        // A long text's chunks make one event, at the time its last chunk came.
+        for (const auto& text : statusTexts_.add(*s, static_cast<double>(t_us) * 1e-6))
+            out.events.push_back({t_us, "status", text.severity, text.text});
         result.durable = true;
     } else if (auto h = as<msg::Heartbeat>(f)) {
         if (h->type != kTypeGcs) {

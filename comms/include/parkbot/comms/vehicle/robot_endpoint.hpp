@@ -48,7 +48,7 @@ public:
     }
     /// Sends now regardless of rates (events: STATUSTEXT, detections).
     template <class M> void send(const M& m) { link_.send(m); }
-    /// STATUSTEXT; text beyond 50 bytes is cut (MAVLink's chunking is not used yet).
+    /// STATUSTEXT; a text longer than 50 bytes goes in MAVLink 2 chunks (id, chunk_seq).
     void statusText(std::uint8_t severity, const QString& text);
 
 signals:
@@ -66,6 +66,7 @@ private:
     StreamRates rates_;
     QElapsedTimer clock_;
     bool stationAlive_ = false;
+    std::uint16_t statusTextId_ = 0; ///< the last chunked STATUSTEXT's id
 };
 
 } // namespace parkbot::comms::vehicle

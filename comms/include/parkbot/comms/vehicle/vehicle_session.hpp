@@ -8,9 +8,11 @@
 
 #include "parkbot/comms/mavlink/frame.hpp"
 #include "parkbot/comms/mavlink/messages_common.hpp"
+#include "parkbot/comms/mavlink/statustext_chunks.hpp"
 #include "parkbot/comms/vehicle/command_sender.hpp"
 #include "parkbot/comms/vehicle/mission_client.hpp"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 
@@ -65,6 +67,7 @@ signals:
     void sysStatus(const parkbot::comms::mavlink::msg::SysStatus& m);
     void navController(const parkbot::comms::mavlink::msg::NavControllerOutput& m);
     void missionCurrent(const parkbot::comms::mavlink::msg::MissionCurrent& m);
+    /// A STATUSTEXT, its chunks joined (MAVLink 2 id / chunk_seq) into the whole text.
     void statusText(std::uint8_t severity, const QString& text);
     /// Every frame from this system, for the recorder (raw, as received).
     void frameFromVehicle(const parkbot::comms::mavlink::Frame& frame);
@@ -78,6 +81,8 @@ private:
     VehicleState state_;
     CommandSender commands_;
     MissionClient missions_;
+    mavlink::StatusTextAssembler statusTexts_;
+    QElapsedTimer clock_;
 };
 
 } // namespace parkbot::comms::vehicle

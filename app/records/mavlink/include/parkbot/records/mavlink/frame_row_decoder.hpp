@@ -8,6 +8,7 @@
 // incoming COMMAND_ACK. Pure C++ (no Qt), part of parkbot_records_mavlink.
 
 #include "parkbot/comms/mavlink/frame.hpp"
+#include "parkbot/comms/mavlink/statustext_chunks.hpp"
 #include "parkbot/records/rows.hpp"
 
 #include <map>
@@ -40,6 +41,7 @@ private:
     bool commandRows_ = true;
     std::map<std::uint8_t, std::uint32_t> lastMode_; ///< per robot sysid
     std::map<std::uint8_t, bool> lastArmed_;
+    comms::mavlink::StatusTextAssembler statusTexts_;
     std::map<std::uint16_t, OpenCommand> openCommands_; ///< by MAV_CMD number
 };
 
