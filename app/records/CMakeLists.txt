@@ -14,6 +14,7 @@ add_library(parkbot_records STATIC
   trial_recorder.cpp
   include/parkbot/records/trial_recorder.hpp
   trial_rows.cpp
+  table_iv.cpp
   mbtiles_reader.cpp
 )
 target_include_directories(parkbot_records PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

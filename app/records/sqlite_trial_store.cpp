@@ -217,6 +217,8 @@ void SqliteTrialStore::append(const RowBatch& b, bool reachDisk)
             bindOptional(q.truth, 14, r.trueLat_deg);
             bindOptional(q.truth, 15, r.trueLon_deg);
             q.truth.bind(16, r.notes).run();
+            if (isEndOfTrialTruth(r))
+                setFiguresFromTruth(t, r);
         }
         q.commit.run();
     } catch (...) {
@@ -230,9 +232,40 @@ void SqliteTrialStore::append(const RowBatch& b, bool reachDisk)
     }
 }
 
+void SqliteTrialStore::setFiguresFromTruth(TrialId id, const GroundTruthRow& truth)
+{
+    // A recorder that does not count Table IV itself (the station) gets the simulation's count;
+    // figures already there (`parkbot trial` writes its own) stay.
+    const TableIv f = tableIvFromTruth(truth);
+    sql::Statement s(db_->handle(),
+                     "UPDATE trials SET items = ?2, driven_over = ?3, detected = ?4, picked_of_detected = ?5, "
+                     "removed_outside_chain = ?6, false_detections = ?7, distractors_picked = ?8, navigation = ?9, "
+                     "detection = ?10, pickup = ?11, total = ?12, duration_s = COALESCE(duration_s, ?13) "
+                     "WHERE id = ?1 AND navigation IS NULL");
+    s.bind(1, id).bind(2, f.items).bind(3, f.drivenOver).bind(4, f.detected).bind(5, f.pickedOfDetected);
+    s.bind(6, f.removedOutsideChain).bind(7, f.falseDetections).bind(8, f.distractorsPicked);
+    bindOptional(s, 9, f.navigation);
+    bindOptional(s, 10, f.detection);
+    bindOptional(s, 11, f.pickup);
+    bindOptional(s, 12, f.total);
+    s.bind(13, truth.missionDuration_s);
+    s.run();
+}
+
 void SqliteTrialStore::endTrial(TrialId id, const TrialEnd& e)
 {
     requireWritable("complete a trial");
+    if (!e.figures) { // the figures (and duration) the simulation's truth may have set stay
+        sql::Statement s(db_->handle(), "UPDATE trials SET ended_utc = ?2, outcome = ?3, error = ?4, summary_json = ?5, "
+                                        "duration_s = COALESCE(?6, duration_s), recorder_pid = NULL WHERE id = ?1");
+        s.bind(1, id).bind(2, e.endedUtc.empty() ? nowIsoUtc() : e.endedUtc).bind(3, e.outcome).bind(4, e.error);
+        s.bind(5, e.summaryJson.empty() ? "{}" : e.summaryJson);
+        bindOptional(s, 6, e.duration_s);
+        s.run();
+        if (sqlite3_changes(db_->handle()) != 1)
+            throw Error("records database " + db_->path() + ": no trial " + std::to_string(id) + " to complete");
+        return;
+    }
     sql::Statement s(db_->handle(),
                      "UPDATE trials SET ended_utc = ?2, outcome = ?3, error = ?4, summary_json = ?5, duration_s = ?6, "
                      "items = ?7, driven_over = ?8, detected = ?9, picked_of_detected = ?10, removed_outside_chain = ?11, "
@@ -241,18 +274,13 @@ void SqliteTrialStore::endTrial(TrialId id, const TrialEnd& e)
     s.bind(1, id).bind(2, e.endedUtc.empty() ? nowIsoUtc() : e.endedUtc).bind(3, e.outcome).bind(4, e.error);
     s.bind(5, e.summaryJson.empty() ? "{}" : e.summaryJson);
     bindOptional(s, 6, e.duration_s);
-    if (e.figures) {
-        const TableIv& f = *e.figures;
-        s.bind(7, f.items).bind(8, f.drivenOver).bind(9, f.detected).bind(10, f.pickedOfDetected);
-        s.bind(11, f.removedOutsideChain).bind(12, f.falseDetections).bind(13, f.distractorsPicked);
-        bindOptional(s, 14, f.navigation);
-        bindOptional(s, 15, f.detection);
-        bindOptional(s, 16, f.pickup);
-        bindOptional(s, 17, f.total);
-    } else {
-        for (int i = 7; i <= 17; ++i)
-            s.bindNull(i);
-    }
+    const TableIv& f = *e.figures;
+    s.bind(7, f.items).bind(8, f.drivenOver).bind(9, f.detected).bind(10, f.pickedOfDetected);
+    s.bind(11, f.removedOutsideChain).bind(12, f.falseDetections).bind(13, f.distractorsPicked);
+    bindOptional(s, 14, f.navigation);
+    bindOptional(s, 15, f.detection);
+    bindOptional(s, 16, f.pickup);
+    bindOptional(s, 17, f.total);
     s.run();
     if (sqlite3_changes(db_->handle()) != 1)
         throw Error("records database " + db_->path() + ": no trial " + std::to_string(id) + " to complete");

@@ -81,6 +81,7 @@ private slots:
     void listFiltersAndDelete();
     void readerMidQueryDoesNotBlockTheWriter();
     void commandThenRunsOnceCommitted();
+    void regressionStationTrialsGetTheSimulationsFigures();
 };
 
 void TestRecordsStore::migratesTodaysV1File()
@@ -195,6 +196,53 @@ void TestRecordsStore::commandsDetectionsAndTruth()
     QCOMPARE(store.groundTruth(id).size(), std::size_t(2));
     QCOMPARE(store.groundTruthItems(id).size(), std::size_t(2));
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.setOperatorTruth(id + 5, {}, {}));
+}
+
+// Found in an audit: a trial the station recorded (the demo) listed "-" for navigation,
+// detection, pickup and total, and the review "Duration: -", although the simulation's
+// end-of-trial truth (9 of 10 picked) was in its ground_truth rows: only `parkbot trial` wrote
+// Table IV. The end-of-trial truth now sets the figures of a trial that has none, in either
+// order with the trial's end; live truth rows do not, and figures already written stay.
+void TestRecordsStore::regressionStationTrialsGetTheSimulationsFigures()
+{
+    QTemporaryDir dir;
+    SqliteTrialStore store(dir.filePath("f.db").toStdString());
+    const auto truthBatch = [](TrialId id, const char* notes) {
+        RowBatch b;
+        b.trial = id;
+        b.groundTruth.push_back({5000, "sim", 10, 9, 10, 10, 9, 0, 0, 750.5, 0.01, 0.02, {}, {}, notes});
+        return b;
+    };
+    TrialEnd plainEnd;
+    plainEnd.outcome = "completed";
+    // Truth first, then the station's end (no figures of its own).
+    const TrialId a = store.beginTrial({});
+    store.append(truthBatch(a, "live"));
+    QVERIFY(!store.trial(a)->figures.navigation);
+    store.append(truthBatch(a, "end of trial: mission done"));
+    store.endTrial(a, plainEnd);
+    auto row = store.trial(a);
+    QCOMPARE(row->figures.items, 10);
+    QCOMPARE(row->figures.pickedOfDetected, 9);
+    QCOMPARE(*row->figures.navigation, 1.0);
+    QCOMPARE(*row->figures.total, 0.9);
+    QCOMPARE(*row->duration_s, 750.5);
+    QCOMPARE(row->outcome, std::string("completed"));
+    // The end first, then the truth.
+    const TrialId b = store.beginTrial({});
+    store.endTrial(b, plainEnd);
+    store.append(truthBatch(b, "end of trial: simulation ended first"));
+    QCOMPARE(*store.trial(b)->figures.total, 0.9);
+    // Figures the recorder wrote itself stay.
+    const TrialId c = store.beginTrial({});
+    TrialEnd own = plainEnd;
+    TableIv f;
+    f.items = 10;
+    f.navigation = f.detection = f.pickup = f.total = 0.5;
+    own.figures = f;
+    store.endTrial(c, own);
+    store.append(truthBatch(c, "end of trial: mission done"));
+    QCOMPARE(*store.trial(c)->figures.total, 0.5);
 }
 
 void TestRecordsStore::recoveryMarksDeadRecordingsInterrupted()

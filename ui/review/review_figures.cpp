@@ -20,25 +20,6 @@ bool hasRecordedFigures(const records::TableIv& f)
 }
 } // namespace
 
-records::TableIv tableIvFromTruth(const records::GroundTruthRow& t)
-{
-    records::TableIv f;
-    f.items = t.itemsTotal;
-    f.drivenOver = t.drivenOver;
-    f.detected = t.detected;
-    f.pickedOfDetected = t.pickedOfDetected;
-    f.removedOutsideChain = std::max(0, t.itemsCollected - t.pickedOfDetected);
-    f.falseDetections = t.falseDetections;
-    f.distractorsPicked = t.distractorsPicked;
-    if (t.itemsTotal > 0) {
-        f.navigation = double(t.drivenOver) / t.itemsTotal;
-        f.detection = t.drivenOver ? double(t.detected) / t.drivenOver : 0.0;
-        f.pickup = t.detected ? double(t.pickedOfDetected) / t.detected : 0.0;
-        f.total = double(t.pickedOfDetected) / t.itemsTotal;
-    }
-    return f;
-}
-
 ReviewFigures reviewFiguresOf(const records::TrialRow& trial, const std::vector<records::GroundTruthRow>& truth)
 {
     ReviewFigures r;
@@ -46,7 +27,7 @@ ReviewFigures reviewFiguresOf(const records::TrialRow& trial, const std::vector<
         if (g.source == "operator")
             r.operatorTruth = g;
     if (r.operatorTruth) {
-        r.figures = tableIvFromTruth(*r.operatorTruth);
+        r.figures = records::tableIvFromTruth(*r.operatorTruth);
         r.source = FiguresSource::Operator;
     } else if (hasRecordedFigures(trial.figures)) {
         r.figures = trial.figures;

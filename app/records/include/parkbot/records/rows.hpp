@@ -165,6 +165,16 @@ struct TableIv {
     std::optional<double> navigation, detection, pickup, total; ///< nullopt without truth
 };
 
+/// Table IV from a ground-truth count (the simulation's at the trial's end, or an operator's):
+/// ratios as SimRig's TrialScore computes them (0 for an empty denominator), nullopt when no
+/// items were placed.
+TableIv tableIvFromTruth(const GroundTruthRow& truth);
+/// A simulation's truth sent when its trial ended (not one of the live ones during the run).
+inline bool isEndOfTrialTruth(const GroundTruthRow& truth)
+{
+    return truth.source == "sim" && truth.notes.rfind("end of trial", 0) == 0;
+}
+
 struct TrialEnd {
     std::string endedUtc;
     std::string outcome; ///< completed | aborted | e-stopped | failed | interrupted

@@ -73,6 +73,8 @@ public:
 private:
     struct Inserts; ///< the prepared statements of the ingest path
     void requireWritable(const char* what);
+    /// Table IV (and duration) from a simulation's end-of-trial truth, unless the trial has figures.
+    void setFiguresFromTruth(TrialId id, const GroundTruthRow& truth);
     void setSynchronousFull(bool full);
     std::int64_t robotId(const std::string& name, int sysid);
 

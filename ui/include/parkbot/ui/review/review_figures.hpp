@@ -26,9 +26,6 @@ struct ReviewFigures {
     std::optional<records::GroundTruthRow> operatorTruth; ///< the latest operator row, when any
 };
 
-/// Table IV from an operator's (or the simulation's) count: ratios as SimRig's TrialScore
-/// computes them (0 for an empty denominator), nullopt when no items were placed.
-records::TableIv tableIvFromTruth(const records::GroundTruthRow& truth);
 /// The figures to show for a trial and where they come from.
 ReviewFigures reviewFiguresOf(const records::TrialRow& trial, const std::vector<records::GroundTruthRow>& truth);
 
