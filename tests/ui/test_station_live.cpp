@@ -230,6 +230,12 @@ void TestStationLive::connectionRemembersUrlsAndRefusesBadOnes()
     QCOMPARE(again.recentUrls().value(0), QStringLiteral("udp://:%1").arg(a));
     ui::live::ConnectionWidget widget(again);
     QCOMPARE(widget.urlBox()->count(), 2); // the recent URLs offered
+    // Regression (found in an audit of the demo): a link opened elsewhere than through the box
+    // (the demo's own port) left the box showing another URL (udp://:14550).
+    const quint16 b = comms::link::UdpTransport::freeLoopbackPort();
+    QVERIFY(again.connectTo(QStringLiteral("udp://:%1").arg(b)));
+    QCOMPARE(widget.urlBox()->currentText(), QStringLiteral("udp://:%1").arg(b));
+    again.disconnectLink();
 }
 
 void TestStationLive::supervisesTheRealRobot()

@@ -50,6 +50,8 @@ ConnectionWidget::ConnectionWidget(ConnectionManager& manager, QWidget* parent)
             toggle();
     });
     connect(&manager_, &ConnectionManager::opened, this, [this](const QString& url) {
+        // The box shows the link that is open, whoever opened it (the demo opens its own port).
+        url_->setEditText(url);
         connect_->setText(tr("Disconnect"));
         status_->setText(tr("Listening on %1: waiting for a robot's heartbeat").arg(url));
     });
