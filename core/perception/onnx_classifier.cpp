@@ -121,6 +121,25 @@ void OnnxClassifier::load(const std::string& onnxBytes, const std::string& sourc
                     std::to_string(card_.inputHeight_px) + " fails: " + firstLine(e));
     }
     (void)probabilities(out, card);
+    if (card_.output == OutputLayout::Probabilities) {
+        // A network that ends in scores (logits) under a card that says probabilities would have
+        // its scores clamped into p(trash) without a word: its outputs must be probabilities.
+        const cv::Mat row = out.reshape(1, 1);
+        double sum = 0, lo = 1, hi = 0;
+        for (int i = 0; i < row.cols; ++i) {
+            const double v = row.at<float>(0, i);
+            sum += v;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        if (!(lo >= -1e-4 && hi <= 1 + 1e-4 && std::abs(sum - 1) <= 1e-3)) {
+            std::ostringstream o;
+            o.precision(4);
+            o << card << ": output.layout: the card says probabilities, but for a blank frame the network gives values from "
+              << lo << " to " << hi << " summing to " << sum << ": scores, not probabilities (is the layout softmax?)";
+            throw Error(o.str());
+        }
+    }
 }
 
 std::vector<double> OnnxClassifier::probabilities(const cv::Mat& output, const std::string& where) const

@@ -151,6 +151,18 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(oneLineError(r.err, "parkbot evaluate: ") && r.err.contains("m.card.json: threshold: missing"), r.err.constData());
         QVERIFY(r.out.isEmpty());
+        // Regression (found by a bad-input audit): a network that ends in scores under a card that
+        // says "probabilities" had its scores clamped into p(trash) (0.0000 for every image).
+        QByteArray probs = readAll(fixture("fixture_tiny.card.json"));
+        QVERIFY(probs.contains("\"layout\": \"softmax\""));
+        probs.replace("\"layout\": \"softmax\"", "\"layout\": \"probabilities\"");
+        QVERIFY(writeAll(bad.filePath("p.onnx"), readAll(fixture("fixture_tiny.onnx"))));
+        QVERIFY(writeAll(bad.filePath("p.card.json"), probs));
+        r = runParkbot({"classify", "--model", bad.filePath("p.onnx"), image});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(oneLineError(r.err, "parkbot classify: ") && r.err.contains("p.card.json: output.layout: the card says probabilities")
+                     && r.err.contains("scores, not probabilities"),
+                 r.err.constData());
         // An ONNX export OpenCV 4.6 refuses.
         r = runParkbot({"classify", "--model", fixture("fixture_relu6_opset11.onnx"), image});
         QCOMPARE(r.exitCode, 1);
