@@ -35,6 +35,14 @@ std::optional<double> toDouble(std::string_view f)
     return v;
 }
 
+/// A ground speed a receiver can report, m/s; anything else (1e308 kn: a damaged sentence with a
+/// good checksum, or a faulty receiver) reads as unknown.
+std::optional<double> plausibleSpeed_mps(std::optional<double> v_mps)
+{
+    constexpr double kMaxGroundSpeed_mps = 600.0; // over twice an airliner's; a lawn robot drives 0.5
+    return v_mps && *v_mps >= 0 && *v_mps <= kMaxGroundSpeed_mps ? v_mps : std::nullopt;
+}
+
 std::optional<int> toInt(std::string_view f)
 {
     if (f.empty())
@@ -134,7 +142,7 @@ void parseRmc(const std::vector<std::string_view>& f, Rmc& r)
     r.lat_deg = toAngle(at(f, 3), at(f, 4), 2);
     r.lon_deg = toAngle(at(f, 5), at(f, 6), 3);
     if (auto kn = toDouble(at(f, 7)))
-        r.speed_mps = *kn * kKnotToMps;
+        r.speed_mps = plausibleSpeed_mps(*kn * kKnotToMps);
     r.course_deg = toDouble(at(f, 8));
     r.date = toDate(at(f, 9));
     r.mode = letter(at(f, 12));
@@ -148,9 +156,9 @@ void parseVtg(const std::vector<std::string_view>& f, Vtg& v)
 {
     v.course_deg = toDouble(at(f, 1));
     if (auto kmh = toDouble(at(f, 7)))
-        v.speed_mps = *kmh / 3.6;
+        v.speed_mps = plausibleSpeed_mps(*kmh / 3.6);
     else if (auto kn = toDouble(at(f, 5)))
-        v.speed_mps = *kn * kKnotToMps;
+        v.speed_mps = plausibleSpeed_mps(*kn * kKnotToMps);
     v.mode = letter(at(f, 9));
 }
 

@@ -1,6 +1,7 @@
 // UBX NAV decoding; offsets follow the u-blox F9 interface description (little endian).
 #include "parkbot/comms/gnss/ubx.hpp"
 
+#include <cmath>
 #include <cstring>
 
 namespace parkbot::gnss {
@@ -31,6 +32,17 @@ bool checkLength(std::span<const std::uint8_t> p, std::size_t want, const char* 
     if (error)
         *error = std::string(name) + ": payload of " + std::to_string(p.size()) + " bytes, expected " +
             (atLeast ? "at least " : "") + std::to_string(want);
+    return false;
+}
+
+/// A position a receiver can report: a checksum does not make 200 deg of latitude true.
+bool checkPosition(double lat_deg, double lon_deg, const char* name, std::string* error)
+{
+    if (std::abs(lat_deg) <= 90.0 && std::abs(lon_deg) <= 180.0)
+        return true;
+    if (error)
+        *error = std::string(name) + ": latitude " + std::to_string(lat_deg) + ", longitude " + std::to_string(lon_deg)
+                 + " deg: outside the earth's range";
     return false;
 }
 
@@ -96,6 +108,8 @@ std::optional<UbxNavPvt> decodeNavPvt(std::span<const std::uint8_t> p, std::stri
     v.sacc_mps = u32(p, 68) * 1e-3;
     v.head_acc_deg = u32(p, 72) * 1e-5;
     v.pdop = u16(p, 76) * 0.01;
+    if (!checkPosition(v.lat_deg, v.lon_deg, "UBX NAV-PVT", error))
+        return std::nullopt;
     return v;
 }
 
@@ -113,6 +127,8 @@ std::optional<UbxNavHpposllh> decodeNavHpposllh(std::span<const std::uint8_t> p,
     v.height_msl_m = i32(p, 20) * 1e-3 + i8(p, 27) * 1e-4;
     v.hacc_m = u32(p, 28) * 1e-4;
     v.vacc_m = u32(p, 32) * 1e-4;
+    if (!checkPosition(v.lat_deg, v.lon_deg, "UBX NAV-HPPOSLLH", error))
+        return std::nullopt;
     return v;
 }
 

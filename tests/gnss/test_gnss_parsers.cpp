@@ -176,6 +176,14 @@ private slots:
 
     void malformedFieldsAreUnknown()
     {
+        // Regression (found by a bad-input audit): RMC speed 1e308 kn came out as 5.1e307 m/s.
+        const auto fast = parseNmea(withChecksum("GPRMC,123519,A,4807.038,N,01131.000,E,1e308,084.4,230394,003.1,W"));
+        QVERIFY2(fast.sentence, fast.error.c_str());
+        QVERIFY(fast.sentence->rmc.lat_deg);
+        QVERIFY(!fast.sentence->rmc.speed_mps);
+        const auto normal = parseNmea(withChecksum("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W"));
+        QVERIFY(normal.sentence && normal.sentence->rmc.speed_mps);
+        QVERIFY(std::abs(*normal.sentence->rmc.speed_mps - 22.4 * 0.514444) < 1e-3);
         // A garbled latitude does not invent a position.
         const auto r = parseNmea(withChecksum("GPGGA,123519,48x7.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"));
         QVERIFY(r.sentence);
@@ -217,6 +225,10 @@ private slots:
         std::string error;
         QVERIFY(!decodeNavPvt(std::span(payload).first(91), &error));
         QVERIFY(error.find("92") != std::string::npos);
+        // Regression (found by a bad-input audit): a well-framed NAV-PVT with 200 deg of latitude
+        // decoded as a DGPS fix there.
+        QVERIFY(!decodeNavPvt(navPvtPayload(515666000, 8, 3, 0x03, 2000000000, 2000000000, 14), &error));
+        QVERIFY2(error.find("outside the earth's range") != std::string::npos, error.c_str());
         // The frame checksum, as the splitter checks it.
         GnssStreamSplitter s;
         auto frames = s.feed(frame);
