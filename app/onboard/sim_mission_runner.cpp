@@ -295,7 +295,7 @@ void SimMissionRunner::tick()
     }
     // The truth goes out three times, a second apart, so one lost datagram does not lose it.
     if (doneAt_s_ >= 0 && truthReports_ < 3 && wall_s - doneAt_s_ >= truthReports_) {
-        reportTruth();
+        reportTruth(false, 1, false); // the message was said with the first report
         if (++truthReports_ == 3 && options_.exitWhenDone)
             QTimer::singleShot(1000, this, [this, state] { emit finished(state == mission::MissionState::Done ? 0 : 3); });
     }
@@ -404,7 +404,7 @@ void SimMissionRunner::applyManualDrive()
     command_.yawRate_radps = -axes.turnRight * kManualYawRate_radps; // right = clockwise = negative ENU yaw rate
 }
 
-void SimMissionRunner::reportTruth(bool live, int copies)
+void SimMissionRunner::reportTruth(bool live, int copies, bool announce)
 {
     const sim::RobotTruth& truth = rig_->truth();
     const sim::TrialScore score = rig_->score();
@@ -445,6 +445,8 @@ void SimMissionRunner::reportTruth(bool live, int copies)
         liveState_ = m.mission_state;
         return;
     }
+    if (!announce)
+        return;
     endpoint_.statusText(6, QStringLiteral("truth: %1/%2 picked, %3 seen, %4 detected")
                                 .arg(score.picked)
                                 .arg(score.trash)

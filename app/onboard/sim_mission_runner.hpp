@@ -52,7 +52,8 @@ private:
     bool stepOnce();
     /// live: a sample during the run (--truth-rate), else the end-of-trial report.
     /// copies: the same sample sent that many times (a transition must survive a lossy link).
-    void reportTruth(bool live = false, int copies = 1);
+    /// announce: also the operator's STATUSTEXT (once per trial, not with each repeat of the truth).
+    void reportTruth(bool live = false, int copies = 1, bool announce = true);
     /// Manual drive (MANUAL_CONTROL) replaces the autonomy's command while armed or paused.
     void applyManualDrive();
     /// Satellites the simulated receiver uses now (the simulator has no sky model: see the .cpp).

@@ -202,7 +202,8 @@ void TelemetryPublisher::publish(const autonomy::PickupReport& e)
     m.lon = degE7(g.lon_deg);
     m.result = e.success ? 0 : 1;
     endpoint_.send(m);
-    endpoint_.statusText(6, QString::fromStdString((e.success ? "picked: " : "pickup failed: ") + e.detail));
+    // A missed item is something the operator should look at (MAV_SEVERITY_WARNING), a pickup news.
+    endpoint_.statusText(e.success ? 6 : 4, QString::fromStdString((e.success ? "picked: " : "pickup failed: ") + e.detail));
 }
 
 void TelemetryPublisher::publish(const autonomy::StatusLine& e)

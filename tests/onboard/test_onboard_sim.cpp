@@ -17,6 +17,7 @@
 #include "test_data.hpp"
 
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
@@ -37,6 +38,7 @@ struct Seen {
     std::optional<msg::ParkbotPlanDigest> digest;
     std::optional<msg::ParkbotSimTruth> truth;
     QStringList texts;
+    QList<int> severities; ///< of texts, one for one
 };
 
 } // namespace
@@ -81,7 +83,10 @@ void TestOnboardSim::wholeMissionOverMavlink()
             }
         });
         QObject::connect(v, &vehicle::VehicleSession::statusText,
-                         [&seen](std::uint8_t, const QString& text) { seen.texts << text; });
+                         [&seen](std::uint8_t severity, const QString& text) {
+                             seen.texts << text;
+                             seen.severities << severity;
+                         });
     });
     QSignalSpy appeared(&directory, &vehicle::VehicleDirectory::vehicleAppeared);
     station.start();
@@ -157,6 +162,21 @@ void TestOnboardSim::wholeMissionOverMavlink()
     QVERIFY(seen.truth->position_rms_m > 0 && seen.truth->position_rms_m < 0.05);
     QVERIFY(seen.truth->crosstrack_max_m >= seen.truth->crosstrack_rms_m);
     QVERIFY(seen.texts.join(QLatin1Char('\n')).contains(QStringLiteral("done: coverage complete")));
+    // Regression (found looking at the station's messages): the end-of-trial truth goes out three
+    // times for a lossy link, and its message went with it, so the operator read it three times.
+    QCOMPARE(seen.texts.filter(QRegularExpression(QStringLiteral("^truth: "))).size(), 1);
+    QCOMPARE(seen.truths >= 3, true); // the truth itself is still repeated
+    // Regression: a missed item was an INFO message like any other; it is a warning (4). Seed 4
+    // misses one (the same seed, the same trial).
+    int failed = 0;
+    for (qsizetype i = 0; i < seen.texts.size(); ++i)
+        if (seen.texts[i].startsWith(QStringLiteral("pickup failed: "))) {
+            ++failed;
+            QCOMPARE(seen.severities[i], 4);
+        } else if (seen.texts[i].startsWith(QStringLiteral("picked: "))) {
+            QCOMPARE(seen.severities[i], 6);
+        }
+    QVERIFY(failed >= 1);
 }
 
 void TestOnboardSim::correctionsOverTheLinkDecideTheFix()
