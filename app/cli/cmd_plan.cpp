@@ -175,7 +175,9 @@ int planCommand(const QStringList& args)
               << QString::number(r.plan_ms, 'f', 1) << " ms, digest " << QString::fromStdString(r.digest) << '\n';
         }
     } catch (const Error& e) {
-        return fail(command, file + QStringLiteral(": ") + QString::fromUtf8(e.what()));
+        // The field reader's errors name the file already; the planner's and the writers' may not.
+        const QString what = QString::fromUtf8(e.what());
+        return fail(command, what.startsWith(file + QStringLiteral(": ")) ? what : file + QStringLiteral(": ") + what);
     }
     return kExitOk;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -73,6 +74,9 @@ std::string writeFieldDocument(FieldFormat format, const std::vector<Field>& fie
 
 FieldBuildResult loadFieldFile(const std::string& path, const FieldBuildOptions& options)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(path + ": is a folder, not a field file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw Error(path + ": cannot open the file");

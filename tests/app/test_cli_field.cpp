@@ -30,6 +30,7 @@ private slots:
     void regressionSubcommandHelpNamesTheSubcommand();
     void regressionOutputsNeverOverwriteTheirInput();
     void regressionNanOptionsAreRefused();
+    void regressionErrorsNameThePathOnce();
 };
 
 void TestCliField::helpListsEveryCommand()
@@ -177,6 +178,28 @@ void TestCliField::regressionNanOptionsAreRefused()
                                                   20000);
     QVERIFY2(onboard.finished && onboard.exitCode == 2, onboard.err.constData());
     QVERIFY2(onboard.err.contains("--speed-up nan"), onboard.err.constData());
+}
+
+// Found by a bad-input audit: `plan` named the file twice ("f.geojson: f.geojson: feature 0:
+// unknown role"), and a folder given as the field read "the file is empty".
+void TestCliField::regressionErrorsNameThePathOnce()
+{
+    QTemporaryDir dir;
+    const QString field = dir.filePath(QStringLiteral("f.geojson"));
+    QFile f(field);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"role":"path"},)"
+            R"("geometry":{"type":"Polygon","coordinates":[[[0,0],[0.001,0],[0.001,0.001],[0,0]]]}}]})");
+    f.close();
+    const Run r = runParkbot({QStringLiteral("plan"), field});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.count(field.toUtf8()) == 1 && r.err.contains("unknown role 'path'"), r.err.constData());
+    for (const QStringList& args : {QStringList{QStringLiteral("plan"), dir.path()},
+                                    QStringList{QStringLiteral("field"), QStringLiteral("check"), dir.path()}}) {
+        const Run d = runParkbot(args);
+        QCOMPARE(d.exitCode, 1);
+        QVERIFY2(d.err.contains("is a folder, not a field file"), d.err.constData());
+    }
 }
 
 QTEST_GUILESS_MAIN(TestCliField)
