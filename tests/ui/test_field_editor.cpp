@@ -301,6 +301,17 @@ void TestFieldEditor::selfIntersectionShowsInThePanelUntilUndone()
     QVERIFY(!model->index(row, 0).data(Qt::DecorationRole).value<QIcon>().isNull()); // icon and word
     QVERIFY(model->index(row, 1).data().toString().startsWith(QStringLiteral("Boundary, edge")));
     QVERIFY(panel.summaryText().contains(QStringLiteral("1 error")));
+    // Regression (found in an audit): at the dock's default width (300 px) the location, sized to
+    // its contents, pushed the Problem column out of view. The problem keeps most of the width.
+    panel.resize(300, 300);
+    QCoreApplication::processEvents();
+    const int messageWidth = panel.table()->columnWidth(2);
+    QVERIFY2(messageWidth >= panel.table()->viewport()->width() / 3 &&
+                 panel.table()->columnViewportPosition(2) + messageWidth <= panel.table()->viewport()->width() + 1,
+             qPrintable(QStringLiteral("message column %1 px at %2 of a %3 px table").arg(messageWidth)
+                            .arg(panel.table()->columnViewportPosition(2)).arg(panel.table()->viewport()->width())));
+    panel.resize(600, 300);
+    QCoreApplication::processEvents();
 
     // Clicking the row marks it on the map and shows it.
     QSignalSpy shown(e.controller, &FieldEditorController::showSceneRect);

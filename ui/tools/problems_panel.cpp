@@ -56,6 +56,7 @@ ProblemsPanel::ProblemsPanel(FieldEditorController* controller, QWidget* parent)
     auto* proxy = new SeverityIconProxy(this);
     proxy->setSourceModel(model_);
     table_ = new QTableView(this);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // the message wraps instead
     table_->setObjectName(QStringLiteral("problemsTable"));
     table_->setModel(proxy);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -64,7 +65,10 @@ ProblemsPanel::ProblemsPanel(FieldEditorController* controller, QWidget* parent)
     table_->setWordWrap(true);
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(models::ProblemListModel::SeverityColumn, QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(models::ProblemListModel::LocationColumn, QHeaderView::ResizeToContents);
+    // The location wraps in a column of its own width: sized to its contents, a long one ("Boundary,
+    // edge 0-1 crosses edge 3-4 at ...") pushed the problem itself out of a 300 px dock.
+    table_->horizontalHeader()->setSectionResizeMode(models::ProblemListModel::LocationColumn, QHeaderView::Interactive);
+    table_->horizontalHeader()->resizeSection(models::ProblemListModel::LocationColumn, kLocationWidth_px);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setToolTip(tr("Problems of the field, checked on every change. Click one to show it on the map."));

@@ -36,6 +36,7 @@ signals:
     void problemActivated(int row);
 
 private:
+    static constexpr int kLocationWidth_px = 110; ///< the Where column; the Problem column takes the rest
     void updateSummary();
     void activate(const QModelIndex& index);
 
