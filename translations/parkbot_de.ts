@@ -1505,6 +1505,14 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <source>⚠ OVER the radio budget: %1 % (lower the stream rates)</source>
         <translation>⚠ ÜBER dem Funkbudget: %1 % (Datenraten senken)</translation>
     </message>
+    <message>
+        <source>%1 (%2 s old)</source>
+        <translation>%1 (vor %2 s)</translation>
+    </message>
+    <message>
+        <source>100 % (all %1 legs)</source>
+        <translation>100 % (alle %1 Abschnitte)</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>

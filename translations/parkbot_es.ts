@@ -1505,6 +1505,14 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <source>⚠ OVER the radio budget: %1 % (lower the stream rates)</source>
         <translation>⚠ POR ENCIMA del presupuesto de radio: %1 % (baje las tasas de envío)</translation>
     </message>
+    <message>
+        <source>%1 (%2 s old)</source>
+        <translation>%1 (hace %2 s)</translation>
+    </message>
+    <message>
+        <source>100 % (all %1 legs)</source>
+        <translation>100 % (los %1 tramos)</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>

@@ -110,6 +110,8 @@ void RobotMonitor::onFrame(const mavlink::Frame& f)
     case msg::GlobalPositionInt::kId:
         if (auto m = mavlink::decode<msg::GlobalPositionInt>(f)) {
             snap_.hasPose = true;
+            poseHeard_.start();
+            snap_.poseAge_s = 0;
             snap_.lat_deg = m->lat * 1e-7;
             snap_.lon_deg = m->lon * 1e-7;
             snap_.heading_deg = m->hdg == 65535 ? 0.0 : m->hdg / 100.0;
@@ -204,6 +206,7 @@ void RobotMonitor::publish()
     snap_.rssi = s.radio.valid ? s.radio.rssi : -1;
     snap_.remoteRssi = s.radio.valid ? s.radio.remrssi : -1;
     snap_.lastHeard_s = double(heard_.elapsed()) / 1000.0;
+    snap_.poseAge_s = snap_.hasPose ? double(poseHeard_.elapsed()) / 1000.0 : -1.0;
     emit snapshotChanged(snap_);
 }
 

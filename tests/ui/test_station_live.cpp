@@ -97,6 +97,24 @@ void TestStationLive::regressionStatusPanelDashesCrossTrackNotYetSent()
     s.crossTrack_m = -0.012;
     panel.setSnapshot(s);
     QCOMPARE(panel.valueText(QStringLiteral("crosstrack")), QStringLiteral("-1.2 cm"));
+    // Regression (found in an audit): after the robot's mission ended the panel kept "0.21 m/s"
+    // (no position came any more) and "99 % (leg 81 of 82)" under a mission that read "done".
+    s.hasPose = true;
+    s.speed_mps = 0.21;
+    s.poseAge_s = 0.4;
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("speed")), QStringLiteral("0.21 m/s"));
+    s.poseAge_s = 12.2;
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("speed")), QStringLiteral("0.21 m/s (12 s old)"));
+    s.missionSeq = 81;
+    s.missionTotal = 82;
+    s.missionState = int(MS::Running);
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("progress")), QStringLiteral("99 % (leg 81 of 82)"));
+    s.missionState = int(MS::Done);
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("progress")), QStringLiteral("100 % (all 82 legs)"));
 }
 
 // Found looking at the demo: "7.83 of 5.0 KB/s" (157 %) showed as a plain full bar reading

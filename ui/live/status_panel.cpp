@@ -143,10 +143,16 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
                                          (s.armed ? tr(" (armed)") : QString()));
     set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
     set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));
-    set("speed", orDash(s.hasPose, tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2)));
+    // A robot that stopped sending positions (its simulation ended, a stream switched off) keeps
+    // its last speed on screen: past kStalePose_s it says how old the figure is.
+    const QString speed = tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2);
+    set("speed", orDash(s.hasPose, s.poseAge_s > kStalePose_s ? tr("%1 (%2 s old)").arg(speed).arg(s.poseAge_s, 0, 'f', 0) : speed));
     set("crosstrack", orDash(s.hasCrossTrack, tr("%1 cm").arg(s.crossTrack_m * 100, 0, 'f', 1)));
-    set("progress", s.missionTotal > 0 ? tr("%1 % (leg %2 of %3)").arg(s.progress() * 100, 0, 'f', 0).arg(s.missionSeq).arg(s.missionTotal)
-                                       : QStringLiteral("\u2014"));
+    // MISSION_CURRENT names the leg being driven, so a finished mission stood at "99 % (leg 81 of 82)".
+    const bool done = s.missionState == static_cast<int>(mission::MissionState::Done);
+    set("progress", s.missionTotal <= 0 ? QStringLiteral("\u2014")
+                    : done ? tr("100 % (all %1 legs)").arg(s.missionTotal)
+                           : tr("%1 % (leg %2 of %3)").arg(s.progress() * 100, 0, 'f', 0).arg(s.missionSeq).arg(s.missionTotal));
     set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")
                     .arg(tr("%1 %").arg(s.loss * 100, 0, 'f', 1))
                     .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))

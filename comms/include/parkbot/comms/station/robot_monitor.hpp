@@ -39,6 +39,7 @@ struct RobotSnapshot {
     double lat_deg = 0, lon_deg = 0;
     double heading_deg = 0; ///< clockwise from north
     double speed_mps = 0;
+    double poseAge_s = -1; ///< seconds since that GLOBAL_POSITION_INT came; -1 none yet
     // GNSS (GPS_RAW_INT): fix_type 0 none .. 3 3D, 4 DGPS, 5 RTK float, 6 RTK fixed; -1 unknown
     int fixType = -1;
     double hAcc_m = -1;          ///< -1 unknown
@@ -122,6 +123,7 @@ private:
     QTimer publish_;
     QTimer silence_;
     QElapsedTimer heard_;
+    QElapsedTimer poseHeard_; ///< since the last GLOBAL_POSITION_INT
     int pendingThumbnail_ = 0;  ///< a detection whose image has not come yet
     QByteArray unclaimedImage_; ///< an image that came before its detection message
     int unclaimedW_ = 0, unclaimedH_ = 0;

@@ -33,6 +33,7 @@ public slots:
     void setStationDigest(const QString& digest);
 
 private:
+    static constexpr double kStalePose_s = 3.0; ///< positions come at 1-10 Hz: 3 s without one is news
     QLabel* addRow(const QString& key, const QString& title, const QString& tip);
     void showDigest();
     QMap<QString, QLabel*> values_;
