@@ -45,6 +45,7 @@ public:
             std::filesystem::remove(partial_, ec);
         }
     }
+    const std::string& path() const { return path_; }
     const std::string& partial() const { return partial_; }
     void commit()
     {
@@ -82,7 +83,6 @@ class ExportFile {
 public:
     ExportFile(const TrialStore& store, const std::string& path)
         : file_(store, path)
-        , path_(path)
         , out_(file_.partial(), std::ios::binary | std::ios::trunc)
     {
         if (!out_)
@@ -93,14 +93,13 @@ public:
     {
         out_.flush();
         if (!out_)
-            throw Error("export '" + path_ + "': write failed (disk full?)");
+            throw Error("export '" + file_.path() + "': write failed (disk full?)");
         out_.close();
         file_.commit();
     }
 
 private:
     PartialFile file_;
-    std::string path_;
     std::ofstream out_;
 };
 
@@ -317,12 +316,11 @@ ExportCounts exportGeoJson(const TrialStore& store, TrialId id, const std::strin
             {path}};
 }
 
-ExportCounts exportMcap(const TrialStore& store, TrialId id, const std::string& path)
+namespace {
+/// The MCAP export's channels and messages, written to path; the file is closed on return.
+ExportCounts writeMcap(const TrialStore& store, TrialId id, const std::string& path)
 {
-    requireTrial(store, id);
-    PartialFile file(store, path);
-    std::optional<McapWriter> writer(std::in_place, file.partial(), "", "parkbot records");
-    McapWriter& w = *writer;
+    McapWriter w(path, "", "parkbot records");
     const auto object = [](const std::string& props) { return "{\"type\":\"object\",\"properties\":{" + props + "}}"; };
     const std::uint16_t poseSchema = w.addSchema(
         "parkbot.Pose", object("\"t_us\":{\"type\":\"integer\"},\"lat_deg\":{\"type\":\"number\"},\"lon_deg\":{\"type\":"
@@ -358,13 +356,21 @@ ExportCounts exportMcap(const TrialStore& store, TrialId id, const std::string& 
                 "{\"t_us\":" + num(e.t_us) + ",\"kind\":" + jsonString(e.kind) + ",\"severity\":" + num(std::int64_t(e.severity))
                     + ",\"text\":" + jsonString(e.text) + "}");
     w.finish();
-    ExportCounts counts{{{"pose", std::int64_t(w.messages(pose))},
-                         {"classification", std::int64_t(w.messages(cls))},
-                         {"detection", std::int64_t(w.messages(det))},
-                         {"event", std::int64_t(w.messages(ev))}},
-                        {path}};
-    writer.reset(); // closes the file before it is renamed
+    return {{{"pose", std::int64_t(w.messages(pose))},
+             {"classification", std::int64_t(w.messages(cls))},
+             {"detection", std::int64_t(w.messages(det))},
+             {"event", std::int64_t(w.messages(ev))}},
+            {}};
+}
+} // namespace
+
+ExportCounts exportMcap(const TrialStore& store, TrialId id, const std::string& path)
+{
+    requireTrial(store, id);
+    PartialFile file(store, path);
+    ExportCounts counts = writeMcap(store, id, file.partial()); // closed before it is renamed
     file.commit();
+    counts.files = {path};
     return counts;
 }
 

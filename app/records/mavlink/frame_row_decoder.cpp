@@ -168,7 +168,8 @@ FrameRowDecoder::Result FrameRowDecoder::decode(const comms::mavlink::Frame& f, 
         truth.crossTrackRms_m = t->crosstrack_rms_m;
         truth.trueLat_deg = t->lat * 1e-7;
         truth.trueLon_deg = t->lon * 1e-7;
-        truth.notes = t->live ? "live" : (t->mission_done ? "end of trial: mission done" : "end of trial: simulation ended first");
+        truth.notes = t->live ? std::string("live")
+                              : std::string(kEndOfTrialNotes) + (t->mission_done ? "mission done" : "simulation ended first");
         out.groundTruth.push_back(truth);
     } else if (auto s = as<msg::Statustext>(f)) {
         // A long text's chunks make one event, at the time its last chunk came.

@@ -169,10 +169,12 @@ struct TableIv {
 /// ratios as SimRig's TrialScore computes them (0 for an empty denominator), nullopt when no
 /// items were placed.
 TableIv tableIvFromTruth(const GroundTruthRow& truth);
+/// How a simulation's end-of-trial truth row's notes begin (the live rows during the run say "live").
+inline constexpr const char* kEndOfTrialNotes = "end of trial: ";
 /// A simulation's truth sent when its trial ended (not one of the live ones during the run).
 inline bool isEndOfTrialTruth(const GroundTruthRow& truth)
 {
-    return truth.source == "sim" && truth.notes.rfind("end of trial", 0) == 0;
+    return truth.source == "sim" && truth.notes.rfind(kEndOfTrialNotes, 0) == 0;
 }
 
 struct TrialEnd {
