@@ -89,6 +89,7 @@ private slots:
     void trailCullsToTheExposedRectWhenZoomedIn();
     void coverageOfAKnownLaneIsExact();
     void coverageJoinsPatchesAndEstimatesTheEta();
+    void regressionEtaHoldsThroughPickupsAndPauses();
     void coverageDefaultGridAlignsToTheField();
     void detectionHoverTooltipAndClick();
     void detectionOutcomesAndPickups();
@@ -339,6 +340,50 @@ void TestLiveLayers::coverageJoinsPatchesAndEstimatesTheEta()
     for (int i = 0; i < 40; ++i)
         row4 += coverage->isCovered(i, 4) ? 1 : 0;
     QCOMPARE(row4, 5);
+}
+
+// The ETA came from the covering rate over the last 60 s of robot time: a 20 s pickup made it
+// jump by half (and back a minute later), a pause by as much as the pause lasted.
+void TestLiveLayers::regressionEtaHoldsThroughPickupsAndPauses()
+{
+    map::MapView view;
+    view.setOrigin(kOrigin);
+    auto* coverage = new CoverageLayer(view.frame());
+    view.addLayer(coverage);
+    const planning::CoverageGrid grid = makeGrid(40, 6); // 240 free cells
+    const LocalFrame field(kFieldOrigin);
+    coverage->setGrid(grid, field);
+    // One cell a second, as a sweep over its centre.
+    auto cover = [&](int k, double t) {
+        const Point2 c = grid.cellCentre(k % 40, k / 40);
+        coverage->sweepPolygon({{c.x - 0.05, c.y - 0.05}, {c.x + 0.05, c.y - 0.05}, {c.x + 0.05, c.y + 0.05}, {c.x - 0.05, c.y + 0.05}}, t);
+    };
+    double t = 0;
+    int k = 0;
+    for (; k < 120; ++k, t += 1.0)
+        cover(k, t);
+    const double steady = coverage->eta_s();
+    QVERIFY2(std::abs(steady - 120.0 * 119.0 / 119.0) < 5.0, qPrintable(QString::number(steady)));
+
+    // A pickup: 20 s of poses over cells already covered. Its share of the covering time (20 of
+    // 139 s) goes into the rate, not a third of a minute's window.
+    for (int s = 0; s < 20; ++s, t += 1.0)
+        cover(k - 1, t);
+    const double afterPickup = coverage->eta_s();
+    QVERIFY2(afterPickup > steady, qPrintable(QString::number(afterPickup)));
+    QVERIFY2(afterPickup < 1.25 * steady, qPrintable(QStringLiteral("%1 against %2").arg(afterPickup).arg(steady)));
+    QVERIFY2(std::abs(afterPickup - 120.0 * (t - 1.0) / 120.0) < 5.0, qPrintable(QString::number(afterPickup)));
+
+    // A 5-minute pause (the station breaks the sweep): the rate after it is the rate before it.
+    coverage->breakSweep();
+    t += 300.0;
+    cover(k++, t);
+    const double afterPause = coverage->eta_s();
+    QVERIFY2(std::abs(afterPause - afterPickup) < 0.05 * afterPickup, qPrintable(QStringLiteral("%1 against %2").arg(afterPause).arg(afterPickup)));
+    // A pause the station did not see (no break, poses stopped): counted as 5 s at most.
+    t += 300.0;
+    cover(k++, t);
+    QVERIFY2(std::abs(coverage->eta_s() - afterPause) < 0.1 * afterPause, qPrintable(QString::number(coverage->eta_s())));
 }
 
 void TestLiveLayers::coverageDefaultGridAlignsToTheField()

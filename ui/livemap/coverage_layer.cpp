@@ -99,6 +99,9 @@ void CoverageLayer::setGrid(const planning::CoverageGrid& grid, const LocalFrame
     computeTransform();
     lastPatchUv_.reset();
     rateSamples_.clear();
+    coveringTime_s_ = 0.0;
+    lastRate_t_s_.reset();
+    rateGap_ = false;
     eta_s_ = -1.0;
     update();
     emit coverageChanged(fraction(), remaining_m2(), eta_s_);
@@ -292,6 +295,7 @@ void CoverageLayer::updateDirtyCells()
 void CoverageLayer::breakSweep()
 {
     lastPatchUv_.reset();
+    rateGap_ = true;
 }
 
 void CoverageLayer::resetCoverage()
@@ -305,6 +309,9 @@ void CoverageLayer::resetCoverage()
     dirtyCells_ = QRect();
     lastPatchUv_.reset();
     rateSamples_.clear();
+    coveringTime_s_ = 0.0;
+    lastRate_t_s_.reset();
+    rateGap_ = false;
     eta_s_ = -1.0;
     update();
     emit coverageChanged(fraction(), remaining_m2(), eta_s_);
@@ -314,18 +321,28 @@ void CoverageLayer::updateRate(double t_s)
 {
     if (!std::isfinite(t_s))
         return;
-    if (!rateSamples_.empty() && t_s < rateSamples_.back().first)
+    if (lastRate_t_s_ && t_s < *lastRate_t_s_) {
         rateSamples_.clear(); // time went back (a replay seek, a robot reboot)
+        coveringTime_s_ = 0.0;
+        lastRate_t_s_.reset();
+    }
+    // Time spent covering: a pause or a dead link (breakSweep, or no pose for a while) does not
+    // count, a pickup (poses keep coming while the rake works) does, as it will again.
+    if (lastRate_t_s_ && !rateGap_)
+        coveringTime_s_ += std::min(t_s - *lastRate_t_s_, kMaxSampleGap_s);
+    lastRate_t_s_ = t_s;
+    rateGap_ = false;
+    const double now = coveringTime_s_;
     const bool changed = rateSamples_.empty() || rateSamples_.back().second != coveredCells_;
-    const bool tick = rateSamples_.empty() || t_s - rateSamples_.back().first >= 1.0;
+    const bool tick = rateSamples_.empty() || now - rateSamples_.back().first >= 1.0;
     if (!changed && !tick)
         return;
-    rateSamples_.emplace_back(t_s, coveredCells_);
+    rateSamples_.emplace_back(now, coveredCells_);
     // Keep one sample at or before the window's start, so the span covers the window.
-    while (rateSamples_.size() > 2 && rateSamples_[1].first <= t_s - kRateWindow_s)
+    while (rateSamples_.size() > 2 && rateSamples_[1].first <= now - kRateWindow_s)
         rateSamples_.pop_front();
     const auto& [t0, n0] = rateSamples_.front();
-    const double span = t_s - t0;
+    const double span = now - t0;
     const std::size_t remaining = freeCells_ - coveredCells_;
     if (remaining == 0)
         eta_s_ = 0.0;

@@ -12,7 +12,10 @@
 // cheap at millions of cells and nothing is recomputed per frame.
 //
 // Progress: fraction of free cells covered, remaining free area (m^2) and an ETA from the
-// covering rate over the last kRateWindow_s of robot time (-1 while unknown).
+// covering rate over the last kRateWindow_s of covering time (-1 while unknown): robot time
+// while sweeping, pickups included (they recur over the rest of the field), pauses and link
+// losses left out. A window of minutes, not one: a pickup of 20 s in a 60 s window made the ETA
+// jump by half and back.
 
 #include "parkbot/geo/local_frame.hpp"
 #include "parkbot/geo/polygon_ops.hpp"
@@ -39,7 +42,10 @@ class CoverageLayer : public map::MapLayer {
     Q_OBJECT
 public:
     static constexpr int kTileCells = 256;
-    static constexpr double kRateWindow_s = 60.0;
+    static constexpr double kRateWindow_s = 300.0;
+    /// Two sweeps further apart in robot time count as this much covering time at most (the
+    /// robot stopped reporting: a pause the station did not see, a dead link).
+    static constexpr double kMaxSampleGap_s = 5.0;
     /// Two patches further apart than this are not joined (a jump, a relocalisation).
     static constexpr double kMaxJoin_m = 1.5;
     /// Largest default grid made from a field outline.
@@ -64,7 +70,7 @@ public:
     /// Covered share of the free cells, 0..1 (0 without a grid).
     double fraction() const;
     double remaining_m2() const;
-    /// Seconds to cover the rest at the recent rate; -1 while unknown.
+    /// Seconds of covering to cover the rest at the recent rate; -1 while unknown.
     double eta_s() const { return eta_s_; }
 
     QRectF boundingRect() const override;
@@ -109,7 +115,10 @@ private:
     void updateDirtyCells();
 
     std::optional<std::vector<Point2>> lastPatchUv_;
-    std::deque<std::pair<double, std::size_t>> rateSamples_; ///< (t_s, covered cells)
+    std::deque<std::pair<double, std::size_t>> rateSamples_; ///< (covering time s, covered cells)
+    double coveringTime_s_ = 0.0;
+    std::optional<double> lastRate_t_s_; ///< robot time of the last sweep
+    bool rateGap_ = false;               ///< a break since the last sweep: its interval does not count
     double eta_s_ = -1.0;
 };
 
