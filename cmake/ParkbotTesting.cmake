@@ -2,7 +2,9 @@
 #
 # Builds one Qt Test executable and registers it with CTest. Every test runs with
 # QT_QPA_PLATFORM=offscreen and PARKBOT_SHARED_DATA / PARKBOT_BIN_DIR in its
-# environment, so it finds the shared real data and the project's executables.
+# environment, so it finds the shared real data and the project's executables, and with
+# LC_ALL=C.UTF-8, so texts with numbers read the same on every developer's machine (the station
+# writes numbers in the interface's locale; tests of another locale set it themselves).
 function(parkbot_add_qt_test)
   cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_NAME OR NOT T_SOURCES)
@@ -22,5 +24,5 @@ function(parkbot_add_qt_test)
   set_tests_properties(${T_NAME} PROPERTIES
     LABELS "${T_LABEL}"
     TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PARKBOT_SHARED_DATA=${PARKBOT_SHARED_DATA};PARKBOT_BIN_DIR=${CMAKE_BINARY_DIR}/bin;PARKBOT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;PARKBOT_SHARED_DATA=${PARKBOT_SHARED_DATA};PARKBOT_BIN_DIR=${CMAKE_BINARY_DIR}/bin;PARKBOT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endfunction()

@@ -20,6 +20,7 @@ add_library(parkbot_ui STATIC
   units.cpp
   wheel_guard.cpp
   include/parkbot/ui/units.hpp
+  include/parkbot/ui/local_number.hpp
   include/parkbot/ui/main_window.hpp
   include/parkbot/ui/about_dialog.hpp
   include/parkbot/ui/wheel_guard.hpp

@@ -6,6 +6,7 @@
 #include "parkbot/ui/map/map_view.hpp"
 #include "parkbot/ui/models/field_files.hpp"
 #include "parkbot/ui/wheel_guard.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -74,7 +75,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(map_, &map::MapView::cursorMoved, this, &MainWindow::updateCursorLabel);
     connect(map_, &map::MapView::cursorLeft, cursorLabel_, &QLabel::clear);
     connect(map_, &map::MapView::viewChanged, this, [this] {
-        scaleLabel_->setText(tr("Scale %1 px/m").arg(map_->pixelsPerMetre(), 0, 'f', map_->pixelsPerMetre() < 10 ? 2 : 0));
+        scaleLabel_->setText(tr("Scale %1 px/m").arg(decimal(map_->pixelsPerMetre(), map_->pixelsPerMetre() < 10 ? 2 : 0)));
     });
     showStatus(tr("No robot connected"), 0);
 }

@@ -43,12 +43,12 @@ QString Units::length(double metres) const
     if (lengths == LengthUnits::Imperial) {
         const double ft = metres / 0.3048;
         if (std::abs(ft) >= 5280.0)
-            return tr("%1 mi").arg(ft / 5280.0, 0, 'f', 2);
-        return tr("%1 ft").arg(ft, 0, 'f', std::abs(ft) < 10 ? 2 : 1);
+            return tr("%1 mi").arg(decimal(ft / 5280.0, 2));
+        return tr("%1 ft").arg(decimal(ft, std::abs(ft) < 10 ? 2 : 1));
     }
     if (std::abs(metres) >= 1000.0)
-        return tr("%1 km").arg(metres / 1000.0, 0, 'f', 2);
-    return tr("%1 m").arg(metres, 0, 'f', std::abs(metres) < 10 ? 2 : 1);
+        return tr("%1 km").arg(decimal(metres / 1000.0, 2));
+    return tr("%1 m").arg(decimal(metres, std::abs(metres) < 10 ? 2 : 1));
 }
 
 QString Units::area(double squareMetres) const
@@ -56,12 +56,12 @@ QString Units::area(double squareMetres) const
     if (lengths == LengthUnits::Imperial) {
         const double ft2 = squareMetres / (0.3048 * 0.3048);
         if (ft2 >= 43560.0)
-            return tr("%1 acres").arg(ft2 / 43560.0, 0, 'f', 2);
-        return tr("%1 ft²").arg(ft2, 0, 'f', 0);
+            return tr("%1 acres").arg(decimal(ft2 / 43560.0, 2));
+        return tr("%1 ft²").arg(decimal(ft2, 0));
     }
     if (squareMetres >= 10000.0)
-        return tr("%1 ha").arg(squareMetres / 10000.0, 0, 'f', 2);
-    return tr("%1 m²").arg(squareMetres, 0, 'f', 1);
+        return tr("%1 ha").arg(decimal(squareMetres / 10000.0, 2));
+    return tr("%1 m²").arg(decimal(squareMetres, 1));
 }
 
 QString Units::settingValue(CoordinateFormat f)

@@ -81,6 +81,8 @@ int main(int argc, char* argv[])
 
     QTranslator translator;
     const QLocale locale = parser.isSet(language) ? QLocale(parser.value(language)) : QLocale();
+    if (parser.isSet(language))
+        QLocale::setDefault(locale); // numbers as the words: "0,50 m/s" with --language de
     if (translator.load(locale, QStringLiteral("parkbot"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         QApplication::installTranslator(&translator);
     QTranslator qtTranslator;

@@ -42,6 +42,7 @@
 #include "parkbot/ui/rtk/rtk_panel.hpp"
 #include "parkbot/ui/security/signing_dialog.hpp"
 #include "parkbot/ui/security/signing_status_indicator.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QAction>
 #include <QDockWidget>
@@ -373,7 +374,7 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
                 detectionTime_s_.insert(id, t);
                 detections_->addDetection(quint32(id), t, g, confidence);
                 camera_->addDetection(quint32(id), t, g, confidence);
-                report(kInfo, tr("Detection %1: p(trash) %2").arg(id).arg(confidence, 0, 'f', 2));
+                report(kInfo, tr("Detection %1: p(trash) %2").arg(id).arg(ui::decimal(confidence, 2)));
             });
     connect(m, &comms::station::RobotMonitor::thumbnail, this, [this](int id, const QByteArray& jpeg, int, int) {
         const QImage img = QImage::fromData(jpeg, "JPG");

@@ -12,6 +12,7 @@
 #include "parkbot/ui/live/readiness_bar.hpp"
 #include "parkbot/ui/live/status_panel.hpp"
 #include "parkbot/ui/livemap/camera_panel.hpp"
+#include "parkbot/ui/livemap/coverage_layer.hpp"
 #include "parkbot/ui/map/background_factory.hpp"
 #include "parkbot/ui/livemap/robot_layer.hpp"
 
@@ -22,6 +23,7 @@
 #include "parkbot/ui/planning/plan_layers.hpp"
 #include "parkbot/ui/planning/planning_panel.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
+#include "parkbot/ui/units.hpp"
 #include "process_run.hpp"
 #include "test_data.hpp"
 
@@ -59,6 +61,7 @@ private slots:
     void badFieldFileGivesAVisibleMessage();
     void settingsPersistRecentFilesUnitsAndLayers();
     void germanInterface();
+    void regressionGermanNumbersFollowTheLocale();
     void stationHelpListsTheOptions();
     void demoRunsTheRealRobotOnTheMapAndRecordsIt();
     void regressionStationDestroyedWithoutStart();
@@ -370,6 +373,31 @@ void TestStationWindow::germanInterface()
         QCOMPARE(ui::live::StatusPanel::missionStateText(int(mission::MissionState::Running)), QStringLiteral("läuft"));
     }
     QCoreApplication::removeTranslator(&german);
+}
+
+// In German the spin boxes wrote "0,50 m/s" and every label "0.50": labels follow the locale now
+// (parkbot-station --language de sets it); coordinates keep their decimal points.
+void TestStationWindow::regressionGermanNumbersFollowTheLocale()
+{
+    const QLocale systemLocale;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    {
+        station::Station s(options());
+        QVERIFY(s.start());
+        QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+        QVERIFY2(s.editor()->statsText().contains(QStringLiteral("44,4 m²")), qPrintable(s.editor()->statsText()));
+        bool speedShown = false;
+        for (const QDoubleSpinBox* box : s.window()->findChildren<QDoubleSpinBox*>())
+            if (box->suffix().contains(QStringLiteral("m/s")) && box->value() == 0.5)
+                speedShown = box->text().startsWith(QStringLiteral("0,50"));
+        QVERIFY(speedShown);
+        QVERIFY2(ui::livemap::coverageProgressText(0.423, 12.4, 200).contains(QStringLiteral("42,3 %")),
+                 qPrintable(ui::livemap::coverageProgressText(0.423, 12.4, 200)));
+        QCOMPARE(ui::Units{}.length(1234.5), QStringLiteral("1,23 km"));
+        QVERIFY2(ui::Units{}.latLon({48.1370012, 11.5750034, 0}).startsWith(QStringLiteral("48.1370012° N")),
+                 qPrintable(ui::Units{}.latLon({48.1370012, 11.5750034, 0})));
+    }
+    QLocale::setDefault(systemLocale);
 }
 
 void TestStationWindow::stationHelpListsTheOptions()

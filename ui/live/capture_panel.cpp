@@ -4,6 +4,7 @@
 
 #include "parkbot/comms/station/capture_controller.hpp"
 #include "parkbot/ui/steady_text.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QButtonGroup>
 #include <QGridLayout>
@@ -24,9 +25,9 @@ QString freeText(qint64 mb)
     if (mb < 0)
         return QObject::tr("free space unknown");
     if (mb >= 10 * 1024)
-        return QObject::tr("%1 GB free").arg(double(mb) / 1024.0, 0, 'f', 0);
+        return QObject::tr("%1 GB free").arg(decimal(double(mb) / 1024.0, 0));
     if (mb >= 1024)
-        return QObject::tr("%1 GB free").arg(double(mb) / 1024.0, 0, 'f', 1);
+        return QObject::tr("%1 GB free").arg(decimal(double(mb) / 1024.0, 1));
     return QObject::tr("%1 MB free").arg(mb);
 }
 } // namespace

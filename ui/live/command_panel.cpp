@@ -5,6 +5,7 @@
 #include "parkbot/comms/station/run_controller.hpp"
 #include "parkbot/mission/mission_state_machine.hpp"
 #include "parkbot/ui/live/hold_button.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QGridLayout>
 #include <QLabel>
@@ -159,7 +160,7 @@ void CommandPanel::showCommand(const QString& key, int state, int attempts, doub
         break;
     case RunController::CommandState::Acknowledged:
         text = tr("\u2714 acknowledged in %1 ms%2: %3")
-                   .arg(latency_ms, 0, 'f', 0)
+                   .arg(decimal(latency_ms, 0))
                    .arg(attempts > 1 ? tr(" after %1 attempts").arg(attempts) : QString())
                    .arg(detail);
         break;

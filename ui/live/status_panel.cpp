@@ -5,6 +5,7 @@
 #include "parkbot/ui/steady_text.hpp"
 
 #include "parkbot/mission/mission_state_machine.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QGridLayout>
 #include <QLabel>
@@ -134,35 +135,35 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     pal.setColor(QPalette::WindowText, fg);
     fix_->setPalette(pal);
     satellitesText_ = s.satellites < 0 ? tr("sats n/a") : tr("%n sats", nullptr, s.satellites);
-    correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(s.correctionAge_s, 0, 'f', 1);
+    correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(decimal(s.correctionAge_s, 1));
     setSteadyText(fix_, tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
 
     const auto set = [this](const char* key, const QString& text) { setSteadyText(values_.value(QLatin1String(key)), text); };
     set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
                                    : missionStateText(s.missionState) +
                                          (s.armed ? tr(" (armed)") : QString()));
-    set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(s.hAcc_m * 100, 0, 'f', 1) : tr("%1 m").arg(s.hAcc_m, 0, 'f', 2)));
-    set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(s.battery_pct, 0, 'f', 0).arg(s.battery_V, 0, 'f', 1)));
+    set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(decimal(s.hAcc_m * 100, 1)) : tr("%1 m").arg(decimal(s.hAcc_m, 2))));
+    set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(decimal(s.battery_pct, 0)).arg(decimal(s.battery_V, 1))));
     // A robot that stopped sending positions (its simulation ended, a stream switched off) keeps
     // its last speed on screen: past kStalePose_s it says how old the figure is.
-    const QString speed = tr("%1 m/s").arg(s.speed_mps, 0, 'f', 2);
-    set("speed", orDash(s.hasPose, s.poseAge_s > kStalePose_s ? tr("%1 (%2 s old)").arg(speed).arg(s.poseAge_s, 0, 'f', 0) : speed));
-    set("crosstrack", orDash(s.hasCrossTrack, tr("%1 cm").arg(s.crossTrack_m * 100, 0, 'f', 1)));
+    const QString speed = tr("%1 m/s").arg(decimal(s.speed_mps, 2));
+    set("speed", orDash(s.hasPose, s.poseAge_s > kStalePose_s ? tr("%1 (%2 s old)").arg(speed).arg(decimal(s.poseAge_s, 0)) : speed));
+    set("crosstrack", orDash(s.hasCrossTrack, tr("%1 cm").arg(decimal(s.crossTrack_m * 100, 1))));
     // MISSION_CURRENT names the leg being driven, so a finished mission stood at "99 % (leg 81 of 82)".
     const bool done = s.missionState == static_cast<int>(mission::MissionState::Done);
     set("progress", s.missionTotal <= 0 ? QStringLiteral("\u2014")
                     : done ? tr("100 % (all %1 legs)").arg(s.missionTotal)
-                           : tr("%1 % (leg %2 of %3)").arg(s.progress() * 100, 0, 'f', 0).arg(s.missionSeq).arg(s.missionTotal));
+                           : tr("%1 % (leg %2 of %3)").arg(decimal(s.progress() * 100, 0)).arg(s.missionSeq).arg(s.missionTotal));
     set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")
                     .arg(tr("%1 %").arg(s.loss * 100, 0, 'f', 1))
                     .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))
                     .arg(s.roundTrip_ms < 0 ? tr("n/a") : tr("%1 ms").arg(s.roundTrip_ms, 0, 'f', 0)));
     const double total = s.in_Bps + s.out_Bps;
     set("bandwidth", tr("in %1 + out %2 = %3 of %4 KB/s")
-                         .arg(s.in_Bps / 1000, 0, 'f', 2)
-                         .arg(s.out_Bps / 1000, 0, 'f', 2)
-                         .arg(total / 1000, 0, 'f', 2)
-                         .arg(s.budget_Bps / 1000, 0, 'f', 1));
+                         .arg(decimal(s.in_Bps / 1000, 2))
+                         .arg(decimal(s.out_Bps / 1000, 2))
+                         .arg(decimal(total / 1000, 2))
+                         .arg(decimal(s.budget_Bps / 1000, 1)));
     const int percent = s.budget_Bps > 0 ? int(std::lround(100 * total / s.budget_Bps)) : 0;
     bandwidth_->setValue(std::clamp(percent, 0, 100));
     // Over the budget the bar cannot grow further, so it says so in words (and in colour).

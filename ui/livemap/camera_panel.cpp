@@ -3,6 +3,7 @@
 #include "parkbot/ui/steady_text.hpp"
 
 #include "parkbot/ui/scaled_font.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QBuffer>
 #include <QChart>
@@ -249,8 +250,8 @@ void CameraPanel::restartChart()
                                  "<span style='color:#c62828'>\u25b2</span> %3")
                       .arg(tr("p(trash) per frame (thin)").toHtmlEscaped(), tr("moving average of %1 (thick)").arg(p.window).toHtmlEscaped(),
                            tr("pickup trigger").toHtmlEscaped()));
-    frameThresholdLabel_->setText(tr("%1 frame is trash").arg(p.frameThreshold, 0, 'g', 3));
-    triggerThresholdLabel_->setText(tr("%1 pickup starts").arg(p.triggerAbove, 0, 'g', 3));
+    frameThresholdLabel_->setText(tr("%1 frame is trash").arg(QLocale().toString(p.frameThreshold, 'g', 3)));
+    triggerThresholdLabel_->setText(tr("%1 pickup starts").arg(QLocale().toString(p.triggerAbove, 'g', 3)));
     dirty_ = true;
     flushSeries();
     placeThresholdLabels();
@@ -318,8 +319,8 @@ void CameraPanel::flushSeries()
     } else {
         setSteadyText(readout_, tr("Moving average of %1: %2 (pickup above %3) \u2013 %n trigger(s)", nullptr, static_cast<int>(triggerTimes_.size()))
                               .arg(par.window)
-                              .arg(latest_.movingAverage, 0, 'f', 2)
-                              .arg(par.triggerAbove, 0, 'f', 2));
+                              .arg(decimal(latest_.movingAverage, 2))
+                              .arg(decimal(par.triggerAbove, 2)));
     }
     updateCaption();
 }
@@ -359,7 +360,7 @@ QString CameraPanel::captionText() const
 void CameraPanel::updateCaption()
 {
     if (!haveThumbnail_) {
-        setSteadyText(caption_, frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(frames_.back().t_s, 0, 'f', 1).arg(frames_.back().p, 0, 'f', 2));
+        setSteadyText(caption_, frameCount_ == 0 ? tr("Waiting for the camera") : tr("Frame at t = %1 s: p(trash) %2").arg(decimal(frames_.back().t_s, 1)).arg(decimal(frames_.back().p, 2)));
         return;
     }
     // The frame closest in time to the image, within a quarter second: among the recent frames,
@@ -370,13 +371,13 @@ void CameraPanel::updateCaption()
             if (std::abs(f.t_s - thumbnail_t_s_) <= 0.25 && (!best || std::abs(f.t_s - thumbnail_t_s_) < std::abs(best->t_s - thumbnail_t_s_)))
                 best = &f;
     if (!best) {
-        setSteadyText(caption_, tr("Image at t = %1 s: p(trash) not received").arg(thumbnail_t_s_, 0, 'f', 1));
+        setSteadyText(caption_, tr("Image at t = %1 s: p(trash) not received").arg(decimal(thumbnail_t_s_, 1)));
         return;
     }
     const bool trash = best->p >= rule_.parameters().frameThreshold;
     setSteadyText(caption_, tr("Image at t = %1 s: p(trash) %2, %3")
-                          .arg(thumbnail_t_s_, 0, 'f', 1)
-                          .arg(best->p, 0, 'f', 2)
+                          .arg(decimal(thumbnail_t_s_, 1))
+                          .arg(decimal(best->p, 2))
                           .arg(trash ? tr("TRASH") : tr("no trash")));
 }
 
@@ -418,8 +419,8 @@ void CameraPanel::addDetection(quint32 id, double t_s, const GeoPoint& position,
         item->setText(ColOutcome, outcomeText(DetectionOutcome::Pending));
         item->setIcon(ColOutcome, outcomeIcon(DetectionOutcome::Pending, 18));
     }
-    item->setText(ColTime, QString::number(t_s, 'f', 1));
-    item->setText(ColP, std::isfinite(p_trash) ? QString::number(p_trash, 'f', 2) : tr("unknown"));
+    item->setText(ColTime, decimal(t_s, 1));
+    item->setText(ColP, std::isfinite(p_trash) ? decimal(p_trash, 2) : tr("unknown"));
     item->setData(ColTime, kLatRole, position.lat_deg);
     item->setData(ColTime, kLonRole, position.lon_deg);
     item->setData(ColTime, kHeightRole, position.height_m);

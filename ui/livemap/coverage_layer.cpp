@@ -1,6 +1,7 @@
 #include "parkbot/ui/livemap/coverage_layer.hpp"
 
 #include "parkbot/core/error.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -70,8 +71,8 @@ QString coverageProgressText(double fraction, double remaining_m2, double eta_s)
                         : CoverageLayer::tr("ETA %1 s").arg(s);
     }
     return CoverageLayer::tr("Covered %1 % \u2013 %2 m\u00b2 left \u2013 %3")
-        .arg(fraction * 100.0, 0, 'f', 1)
-        .arg(remaining_m2, 0, 'f', remaining_m2 < 100 ? 1 : 0)
+        .arg(decimal(fraction * 100.0, 1))
+        .arg(decimal(remaining_m2, remaining_m2 < 100 ? 1 : 0))
         .arg(eta);
 }
 

@@ -1,4 +1,5 @@
 #include "parkbot/ui/livemap/detection_layer.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QBuffer>
 #include <QGraphicsScene>
@@ -195,13 +196,13 @@ QString DetectionLayer::toolTipHtml(quint32 id) const
     if (it == detections_.cend())
         return {};
     const Detection& d = *it;
-    const QString p = std::isfinite(d.p_trash) ? QString::number(d.p_trash, 'f', 2) : tr("unknown");
+    const QString p = std::isfinite(d.p_trash) ? decimal(d.p_trash, 2) : tr("unknown");
     QString html = QStringLiteral("<p style='font-size:large'><b>%1</b></p>")
                        .arg(tr("Detection %1: %2").arg(id).arg(outcomeText(d.outcome)).toHtmlEscaped());
     html += QStringLiteral("<p>%1<br>%2</p>")
-                .arg(tr("p(trash) %1").arg(p).toHtmlEscaped(), tr("at t = %1 s").arg(d.t_s, 0, 'f', 1).toHtmlEscaped());
+                .arg(tr("p(trash) %1").arg(p).toHtmlEscaped(), tr("at t = %1 s").arg(decimal(d.t_s, 1)).toHtmlEscaped());
     if (d.hasPickup)
-        html += QStringLiteral("<p>%1</p>").arg((d.picked ? tr("Pickup: picked at t = %1 s") : tr("Pickup: missed at t = %1 s")).arg(d.pickup_t_s, 0, 'f', 1).toHtmlEscaped());
+        html += QStringLiteral("<p>%1</p>").arg((d.picked ? tr("Pickup: picked at t = %1 s") : tr("Pickup: missed at t = %1 s")).arg(decimal(d.pickup_t_s, 1)).toHtmlEscaped());
     if (!d.thumbnail.isNull()) {
         const QImage small = d.thumbnail.width() > kTooltipThumb_px || d.thumbnail.height() > kTooltipThumb_px
                                  ? d.thumbnail.scaled(kTooltipThumb_px, kTooltipThumb_px, Qt::KeepAspectRatio, Qt::SmoothTransformation)

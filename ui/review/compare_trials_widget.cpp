@@ -6,6 +6,7 @@
 #include "parkbot/ui/review/review_compare_markers.hpp"
 #include "parkbot/ui/review/review_figures.hpp"
 #include "parkbot/ui/review/trials_table_model.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -36,7 +37,7 @@ QString signedNumber(double v, int decimals, const QString& unit)
 {
     if (std::abs(v) < 0.5 * std::pow(10.0, -decimals))
         return CompareTrialsWidget::tr("same");
-    return (v > 0 ? QStringLiteral("+") : QStringLiteral("\u2212")) + QString::number(std::abs(v), 'f', decimals) + unit;
+    return (v > 0 ? QStringLiteral("+") : QStringLiteral("\u2212")) + decimal(std::abs(v), decimals) + unit;
 }
 } // namespace
 
@@ -255,7 +256,7 @@ void CompareTrialsWidget::fillTable(const Loaded& a, const Loaded& b)
         set(key, va, vb, va == vb ? tr("same") : tr("differs"));
     };
     const auto count = [&](const QString& key, double va, double vb, int decimals, const QString& unit) {
-        set(key, QString::number(va, 'f', decimals) + unit, QString::number(vb, 'f', decimals) + unit, signedNumber(vb - va, decimals, unit));
+        set(key, decimal(va, decimals) + unit, decimal(vb, decimals) + unit, signedNumber(vb - va, decimals, unit));
     };
     words(QStringLiteral("trial"), QString::number(ids_[0]), QString::number(ids_[1]));
     words(QStringLiteral("field"), QString::fromStdString(a.trial.fieldName), QString::fromStdString(b.trial.fieldName));

@@ -1,6 +1,7 @@
 #include "parkbot/ui/review/detections_review_list.hpp"
 
 #include "parkbot/ui/livemap/detection_outcome.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QHeaderView>
 #include <QImage>
@@ -130,17 +131,17 @@ void DetectionsReviewList::showTrial(const records::TrialStore& store, qint64 tr
                                            : tr("The thumbnail's %1 bytes are not an image Qt can read").arg(jpeg.size()));
         }
         table_->setItem(r, ColImage, image);
-        auto* time = new QTableWidgetItem(QString::number(double(d.row.t_us - origin_us_) / 1e6, 'f', 1));
+        auto* time = new QTableWidgetItem(decimal(double(d.row.t_us - origin_us_) / 1e6, 1));
         time->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(r, ColTime, time);
-        auto* p = new QTableWidgetItem(QString::number(d.row.confidence, 'f', 2));
+        auto* p = new QTableWidgetItem(decimal(d.row.confidence, 2));
         p->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(r, ColP, p);
         table_->setItem(r, ColPosition, new QTableWidgetItem(latLonText(d.row.lat_deg, d.row.lon_deg)));
         const DetectionOutcome o = outcomeOf(d.outcome);
         auto* outcome = new QTableWidgetItem(livemap::outcomeIcon(o, 22), outcomeLabel(d.outcome));
         if (d.pickup_t_us)
-            outcome->setToolTip(tr("Pickup reported at %1 s").arg(double(*d.pickup_t_us - origin_us_) / 1e6, 0, 'f', 1));
+            outcome->setToolTip(tr("Pickup reported at %1 s").arg(decimal(double(*d.pickup_t_us - origin_us_) / 1e6, 1)));
         table_->setItem(r, ColOutcome, outcome);
         (o == DetectionOutcome::Picked ? picked : o == DetectionOutcome::Pending ? open : notPicked)++;
     }

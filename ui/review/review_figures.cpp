@@ -1,4 +1,5 @@
 #include "parkbot/ui/review/review_figures.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QCoreApplication>
 
@@ -99,7 +100,7 @@ QString percentText(const std::optional<double>& ratio)
 {
     if (!ratio || !std::isfinite(*ratio))
         return QStringLiteral("\u2013");
-    return ReviewFiguresText::tr("%1 %").arg(QString::number(100.0 * *ratio, 'f', 0));
+    return ReviewFiguresText::tr("%1 %").arg(decimal(100.0 * *ratio, 0));
 }
 
 QString durationText(const std::optional<double>& seconds)
@@ -108,12 +109,12 @@ QString durationText(const std::optional<double>& seconds)
         return QStringLiteral("\u2013");
     const double s = std::round(*seconds * 10.0) / 10.0; // so 59.98 s reads 1 min 00.0 s, not 60.0 s
     if (s < 60.0)
-        return ReviewFiguresText::tr("%1 s").arg(QString::number(s, 'f', 1));
+        return ReviewFiguresText::tr("%1 s").arg(decimal(s, 1));
     const long long whole = static_cast<long long>(s);
     const long long h = whole / 3600, m = (whole / 60) % 60;
     const double rest = s - double(h * 3600 + m * 60);
     if (h == 0)
-        return ReviewFiguresText::tr("%1 min %2 s").arg(m).arg(QString::number(rest, 'f', 1).rightJustified(4, QLatin1Char('0')));
+        return ReviewFiguresText::tr("%1 min %2 s").arg(m).arg(decimal(rest, 1).rightJustified(4, QLatin1Char('0')));
     return ReviewFiguresText::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QLatin1Char('0')).arg(static_cast<int>(rest), 2, 10, QLatin1Char('0'));
 }
 

@@ -5,6 +5,7 @@
 #include "parkbot/ui/review/review_series.hpp"
 
 #include "parkbot/ui/scaled_font.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QCategoryAxis>
 #include <QChart>
@@ -390,7 +391,7 @@ void ReviewPlotsPanel::showTrial(const records::TrialStore& store, qint64 trialI
         window_ = th.value(QLatin1String("window")).toInt();
 
     title_->setText(tr("Trial %1 \u2013 %2, %3 since the first record").arg(trialId).arg(QString::fromStdString(trial->fieldName),
-                                                                                      tr("%1 s").arg(duration_s_, 0, 'f', 1)));
+                                                                                      tr("%1 s").arg(decimal(duration_s_, 1))));
     ChartParts& pt = charts_[static_cast<std::size_t>(Chart::PTrash)];
     pt.key->setText(QStringLiteral("<b>%1</b> &nbsp; %2")
                         .arg(tr("p(trash)").toHtmlEscaped(),
@@ -399,11 +400,11 @@ void ReviewPlotsPanel::showTrial(const records::TrialStore& store, qint64 trialI
                                 "<span style='color:#c62828'>\u2012\u00b7</span> %3 pickup starts (dash-dot) &nbsp; "
                                 "<span style='color:#c62828'>\u25b2</span> pickup trigger (detection)%4")
                                  .arg(window_)
-                                 .arg(frameThreshold_, 0, 'g', 3)
-                                 .arg(triggerThreshold_, 0, 'g', 3)
+                                 .arg(QLocale().toString(frameThreshold_, 'g', 3))
+                                 .arg(QLocale().toString(triggerThreshold_, 'g', 3))
                                  .arg(thresholdsRecorded_ ? QString() : tr(" \u2013 thresholds not recorded: the paper's shown"))));
-    frameThresholdLabel_->setText(tr("%1 frame is trash").arg(frameThreshold_, 0, 'g', 3));
-    triggerThresholdLabel_->setText(tr("%1 pickup starts").arg(triggerThreshold_, 0, 'g', 3));
+    frameThresholdLabel_->setText(tr("%1 frame is trash").arg(QLocale().toString(frameThreshold_, 'g', 3)));
+    triggerThresholdLabel_->setText(tr("%1 pickup starts").arg(QLocale().toString(triggerThreshold_, 'g', 3)));
     cursor_us_ = origin_us_;
     from_s_ = 0;
     to_s_ = std::max(duration_s_, 1.0);
@@ -487,7 +488,7 @@ void ReviewPlotsPanel::rebuildSeries()
                          : samplesOf(QStringLiteral("loss")).empty() && samplesOf(QStringLiteral("roundTrip")).empty()
                              ? tr("No link statistics recorded")
                              : QString());
-    rangeLabel_->setText(open ? tr("Showing %1\u2013%2 s").arg(from_s_, 0, 'f', 0).arg(to_s_, 0, 'f', 0) : QString());
+    rangeLabel_->setText(open ? tr("Showing %1\u2013%2 s").arg(decimal(from_s_, 0)).arg(decimal(to_s_, 0)) : QString());
     wholeTrial_->setEnabled(open && (from_s_ > 0 || to_s_ < std::max(duration_s_, 1.0)));
     placeOverlays();
     setCursorTime(cursor_us_);
@@ -542,21 +543,21 @@ void ReviewPlotsPanel::updateReadout()
     const auto at = [&](const char* name) { return sampleAtOrBefore(samplesOf(QLatin1String(name)), t); };
     const QString none = QStringLiteral("\u2013");
     QStringList parts;
-    parts << tr("At %1 s").arg(t, 0, 'f', 1);
+    parts << tr("At %1 s").arg(decimal(t, 1));
     const auto speed = at("speed");
-    parts << tr("speed %1 m/s").arg(speed ? QString::number(speed->y(), 'f', 2) : none);
+    parts << tr("speed %1 m/s").arg(speed ? decimal(speed->y(), 2) : none);
     const auto fix = at("fixLevel");
     const auto acc = at("hAcc");
     parts << tr("fix %1, accuracy %2 m")
                  .arg(fix ? fixLevelName(static_cast<FixLevel>(static_cast<int>(fix->y()))) : none,
-                      acc ? QString::number(acc->y(), 'f', 3) : none);
+                      acc ? decimal(acc->y(), 3) : none);
     const auto xt = at("crossTrack");
-    parts << tr("cross-track %1 m").arg(xt ? QString::number(xt->y(), 'f', 2) : none);
+    parts << tr("cross-track %1 m").arg(xt ? decimal(xt->y(), 2) : none);
     const auto p = at("pFrame");
     const auto ma = at("pAverage");
-    parts << tr("p(trash) %1, average %2").arg(p ? QString::number(p->y(), 'f', 2) : none, ma ? QString::number(ma->y(), 'f', 2) : none);
+    parts << tr("p(trash) %1, average %2").arg(p ? decimal(p->y(), 2) : none, ma ? decimal(ma->y(), 2) : none);
     const auto loss = at("loss");
-    parts << tr("loss %1 %").arg(loss ? QString::number(loss->y(), 'f', 1) : none);
+    parts << tr("loss %1 %").arg(loss ? decimal(loss->y(), 1) : none);
     readout_->setText(parts.join(QStringLiteral(" \u00b7 ")));
 }
 

@@ -1,4 +1,5 @@
 #include "parkbot/ui/review/timeline_events.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -53,7 +54,7 @@ std::vector<TimelineEvent> TimelineEvents::collect(const records::TrialStore& st
     for (const auto& c : store.commands(id)) {
         QString text = tr("Command %1 (%2)").arg(QString::fromStdString(c.row.name), QString::fromStdString(c.row.source));
         if (c.result)
-            text += c.result->acked ? tr(": acknowledged, result %1, %2 s").arg(c.result->result).arg(c.result->latency_s, 0, 'f', 2)
+            text += c.result->acked ? tr(": acknowledged, result %1, %2 s").arg(c.result->result).arg(decimal(c.result->latency_s, 2))
                                     : tr(": no acknowledgement after %n resends", nullptr, c.result->resends);
         out.push_back({c.row.t_us, TimelineEventKind::Command, text});
     }
@@ -73,7 +74,7 @@ std::vector<TimelineEvent> TimelineEvents::collect(const records::TrialStore& st
     }
     for (const auto& d : store.detections(id)) {
         out.push_back({d.row.t_us, TimelineEventKind::Detection,
-                       tr("Detection %1, p(trash) %2").arg(d.row.detectionId).arg(d.row.confidence, 0, 'f', 2)});
+                       tr("Detection %1, p(trash) %2").arg(d.row.detectionId).arg(decimal(d.row.confidence, 2))});
         if (d.pickup_t_us)
             out.push_back({*d.pickup_t_us, TimelineEventKind::Pickup,
                            tr("Pickup of detection %1: %2").arg(d.row.detectionId).arg(QString::fromStdString(d.outcome))});
@@ -81,7 +82,7 @@ std::vector<TimelineEvent> TimelineEvents::collect(const records::TrialStore& st
     for (std::size_t i = 1; i < track.size(); ++i) {
         const qint64 gap = track[i].t_us - track[i - 1].t_us;
         if (gap > kTelemetryGap_us)
-            out.push_back({track[i - 1].t_us, TimelineEventKind::LinkDrop, tr("No telemetry for %1 s").arg(double(gap) / 1e6, 0, 'f', 1)});
+            out.push_back({track[i - 1].t_us, TimelineEventKind::LinkDrop, tr("No telemetry for %1 s").arg(decimal(double(gap) / 1e6, 1))});
     }
     std::stable_sort(out.begin(), out.end(), [](const TimelineEvent& a, const TimelineEvent& b) { return a.t_us < b.t_us; });
     return out;

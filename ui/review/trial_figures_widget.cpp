@@ -5,6 +5,7 @@
 #include "parkbot/ui/review/review_truth_editor.hpp"
 
 #include "parkbot/ui/scaled_font.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QDateTime>
 #include <QFormLayout>
@@ -288,7 +289,7 @@ void TrialFiguresWidget::setCursorTime(qint64 t_us)
     const auto upTo = [t_us](const std::vector<qint64>& v) { return static_cast<int>(std::upper_bound(v.begin(), v.end(), t_us) - v.begin()); };
     facts_.value(QStringLiteral("cursor"))
         ->setText(tr("at %1 s: %2 of %3 detections, %4 of %5 pickups")
-                      .arg(double(std::clamp(t_us, start_us_, end_us_) - start_us_) / 1e6, 0, 'f', 1)
+                      .arg(decimal(double(std::clamp(t_us, start_us_, end_us_) - start_us_) / 1e6, 1))
                       .arg(upTo(detectionTimes_))
                       .arg(detectionTimes_.size())
                       .arg(upTo(pickupTimes_))

@@ -1,6 +1,7 @@
 #include "parkbot/ui/rtk/boundary_recorder_widget.hpp"
 
 #include "parkbot/comms/station/boundary_recorder.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -21,7 +22,7 @@ BoundaryRecorderWidget::BoundaryRecorderWidget(BoundaryRecorder& recorder, int u
     pause_ = new QPushButton(tr("&Pause"), this);
     pause_->setObjectName(QStringLiteral("recordPause"));
     pause_->setToolTip(tr("Stop taking points (e.g. to drive around a tree); press again to resume"));
-    undo_ = new QPushButton(tr("&Undo %1 m").arg(undoPoints * recorder.options().spacing_m, 0, 'f', 1), this);
+    undo_ = new QPushButton(tr("&Undo %1 m").arg(decimal(undoPoints * recorder.options().spacing_m, 1)), this);
     undo_->setObjectName(QStringLiteral("recordUndo"));
     undo_->setToolTip(tr("Remove the last %n point(s)", nullptr, undoPoints));
     close_ = new QPushButton(tr("&Close ring"), this);
@@ -91,7 +92,7 @@ void BoundaryRecorderWidget::refresh()
     pause_->setText(s == BoundaryRecorder::State::Paused ? tr("&Resume") : tr("&Pause"));
     undo_->setEnabled(active && recorder_.pointCount() > 0);
     close_->setEnabled(active);
-    tally_->setText(tr("Points: %1   Length: %2 m").arg(recorder_.pointCount()).arg(recorder_.length_m(), 0, 'f', 1));
+    tally_->setText(tr("Points: %1   Length: %2 m").arg(recorder_.pointCount()).arg(decimal(recorder_.length_m(), 1)));
     status_->setText(recorder_.status());
     // A fix-paused recording is said in words first; the background only adds to it.
     status_->setStyleSheet(recorder_.waitingForFix() ? QStringLiteral("QLabel { background: #ffe0b2; color: black; padding: 3px; font-weight: bold; }")

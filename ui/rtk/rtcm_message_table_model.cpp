@@ -1,4 +1,5 @@
 #include "parkbot/ui/rtk/rtcm_message_table_model.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QBrush>
 #include <QColor>
@@ -96,8 +97,8 @@ QVariant RtcmMessageTableModel::data(const QModelIndex& index, int role) const
         switch (index.column()) {
         case Message: return QStringLiteral("%1  %2").arg(r.type).arg(rtcmMessageName(r.type));
         case Count: return QString::number(r.count);
-        case Rate: return QString::number(r.rate_hz, 'f', 1);
-        case Age: return r.age_s ? QString::number(*r.age_s, 'f', 1) : tr("never");
+        case Rate: return decimal(r.rate_hz, 1);
+        case Age: return r.age_s ? decimal(*r.age_s, 1) : tr("never");
         case CrcErrors: return QString::number(r.crcErrors);
         }
     } else if (role == Qt::UserRole) { // raw values for sorting and tests

@@ -1,6 +1,7 @@
 #include "parkbot/ui/rtk/rtk_panel.hpp"
 
 #include "parkbot/ui/rtk/rtcm_message_table_model.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -267,19 +268,19 @@ void RtkPanel::onUpdated()
     model_->setRows(session_.messageRows());
     const auto age = session_.correctionAge_s();
     relay_->setText(tr("Relayed to the robot: %1 B/s (%2 messages, %3 kB); last %4; CRC errors %5")
-                        .arg(session_.relayedBytesPerSecond(), 0, 'f', 0)
+                        .arg(decimal(session_.relayedBytesPerSecond(), 0))
                         .arg(session_.relayedMessages())
-                        .arg(static_cast<double>(session_.relayedBytes()) / 1000.0, 0, 'f', 1)
-                        .arg(age ? tr("%1 s ago").arg(*age, 0, 'f', 1) : tr("none yet"))
+                        .arg(decimal(static_cast<double>(session_.relayedBytes()) / 1000.0, 1))
+                        .arg(age ? tr("%1 s ago").arg(decimal(*age, 1)) : tr("none yet"))
                         .arg(session_.crcErrors()));
     if (alarmShown()) {
         const double t = session_.now_s();
         const double steady = session_.alarm().steady_s(t);
         alarm_->setText(steady > 0 ? tr("\u26a0 CORRECTIONS STOPPED, now resuming: %1 s of steady data (clears after %2 s)")
-                                         .arg(steady, 0, 'f', 0)
-                                         .arg(session_.alarm().options().clearAfter_s, 0, 'f', 0)
+                                         .arg(decimal(steady, 0))
+                                         .arg(decimal(session_.alarm().options().clearAfter_s, 0))
                                    : tr("\u26a0 CORRECTIONS STOPPED: none for %1 s. The robot loses RTK fixed soon.")
-                                         .arg(session_.alarm().silence_s(t), 0, 'f', 0));
+                                         .arg(decimal(session_.alarm().silence_s(t), 0)));
     }
 }
 

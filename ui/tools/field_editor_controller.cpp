@@ -7,6 +7,7 @@
 #include "parkbot/ui/tools/edit_tool.hpp"
 #include "parkbot/ui/tools/field_commands.hpp"
 #include "parkbot/ui/tools/field_layer.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QAction>
 #include <QMessageBox>
@@ -153,13 +154,13 @@ QString FieldEditorController::statsText() const
 {
     if (drawing_)
         return tr("Drawing: %n vertices, area %1 m², perimeter %2 m", nullptr, drawing_->vertices)
-            .arg(drawing_->area_m2, 0, 'f', 1)
-            .arg(drawing_->perimeter_m, 0, 'f', 1);
+            .arg(decimal(drawing_->area_m2, 1))
+            .arg(decimal(drawing_->perimeter_m, 1));
     if (!draft_->hasBoundary())
         return tr("No boundary yet");
     if (!draft_->areaDefined())
-        return tr("Area undefined (a ring crosses itself), perimeter %1 m").arg(draft_->perimeter_m(), 0, 'f', 1);
-    return tr("Area %1 m², perimeter %2 m").arg(draft_->area_m2(), 0, 'f', 1).arg(draft_->perimeter_m(), 0, 'f', 1);
+        return tr("Area undefined (a ring crosses itself), perimeter %1 m").arg(decimal(draft_->perimeter_m(), 1));
+    return tr("Area %1 m², perimeter %2 m").arg(decimal(draft_->area_m2(), 1)).arg(decimal(draft_->perimeter_m(), 1));
 }
 
 QRectF FieldEditorController::fieldSceneRect() const

@@ -1,4 +1,5 @@
 #include "parkbot/ui/tools/field_layer.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QGraphicsScene>
 #include <QPainter>
@@ -140,7 +141,7 @@ void FieldLayer::syncLabels()
     std::vector<Want> want;
     if (draft_ && boundary_.size() >= 3) {
         const QString name = QString::fromStdString(draft_->name());
-        const QString area = draft_->areaDefined() ? tr("%1 m²").arg(draft_->area_m2(), 0, 'f', 1) : tr("area undefined");
+        const QString area = draft_->areaDefined() ? tr("%1 m²").arg(decimal(draft_->area_m2(), 1)) : tr("area undefined");
         const QRectF b = boundary_.boundingRect();
         // The field's name just inside its top edge, clear of the obstacles' plates.
         want.push_back({(name.isEmpty() ? tr("Field") : name) + QLatin1Char('\n') + area, true, QPointF(b.center().x(), b.top())});

@@ -4,6 +4,7 @@
 #include "parkbot/records/field_library.hpp"
 #include "parkbot/ui/models/field_files.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QCoreApplication>
 #include <QDialogButtonBox>
@@ -24,7 +25,7 @@ constexpr int kVersionRole = Qt::UserRole + 2;
 
 QString areaText(double a)
 {
-    return QCoreApplication::translate("parkbot::ui::tools::FieldLibraryDialog", "%1 m²").arg(a, 0, 'f', 1);
+    return QCoreApplication::translate("parkbot::ui::tools::FieldLibraryDialog", "%1 m²").arg(decimal(a, 1));
 }
 } // namespace
 

@@ -3,6 +3,7 @@
 // (persisted in the settings by the main window).
 
 #include "parkbot/geo/point.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include <QCoreApplication>
 #include <QString>
@@ -18,7 +19,8 @@ public:
     CoordinateFormat coordinates = CoordinateFormat::DecimalDegrees;
     LengthUnits lengths = LengthUnits::Metric;
 
-    /// "48.1370012° N, 11.5750034° E" or "48° 8′ 13.20″ N, 11° 34′ 30.01″ E".
+    /// "48.1370012° N, 11.5750034° E" or "48° 8′ 13.20″ N, 11° 34′ 30.01″ E", with decimal points
+    /// in every language (pasted into maps and other tools).
     QString latLon(GeoPoint p) const;
     /// A length in metres: "0.27 m", "1.25 km" (or feet/miles).
     QString length(double metres) const;

@@ -56,13 +56,13 @@ public:
     /// The plan's grid; its cell centres are ENU metres of fieldFrame. Clears the coverage.
     /// Throws parkbot::Error (changing nothing) when cells does not hold nx * ny states or
     /// cell_m is not positive.
-    void setGrid(const planning::CoverageGrid& grid, const LocalFrame& fieldFrame);
+    void setGrid(const parkbot::planning::CoverageGrid& grid, const LocalFrame& fieldFrame);
     /// Without a plan: a cell_m grid aligned to the region's longest outer edge, a cell free
     /// where its whole square lies inside (planning::rasterise). Throws parkbot::Error when
     /// the region is empty or the grid too large.
     void setFieldGrid(const PolygonSet& regionInFieldFrame, const LocalFrame& fieldFrame, double cell_m = 0.3);
     bool hasGrid() const { return grid_ != nullptr; }
-    const planning::CoverageGrid* grid() const { return grid_.get(); }
+    const parkbot::planning::CoverageGrid* grid() const { return grid_.get(); }
 
     std::size_t freeCells() const { return freeCells_; }
     std::size_t coveredCells() const { return coveredCells_; }
@@ -99,7 +99,7 @@ private:
     void allocateTiles();
 
     map::MapFrame frame_;
-    std::unique_ptr<planning::CoverageGrid> grid_;
+    std::unique_ptr<parkbot::planning::CoverageGrid> grid_;
     std::optional<LocalFrame> fieldFrame_;
     std::vector<std::uint8_t> covered_; ///< per cell, 1 covered
     std::vector<QImage> tiles_;
