@@ -217,7 +217,7 @@ void Autonomy::addFrame(double t_s, const cv::Mat& frameBgr)
         return;
     Detection det;
     det.t_s = t_s;
-    det.id = detections_++;
+    det.id = ++detections_; // from 1, as the operator counts them
     det.position_m = patch;
     det.located = item.has_value();
     if (item) {
@@ -318,7 +318,7 @@ DriveCommand Autonomy::stepPickup(double t_s)
     if (phase_ == PickupPhase::Raking) {
         if (auto outcome = actuator_.poll(t_s)) {
             pickupsSucceeded_ += outcome->success ? 1 : 0;
-            push(PickupReport{t_s, detections_ - 1, outcome->success, t_s - pickupStarted_s_, outcome->detail});
+            push(PickupReport{t_s, detections_, outcome->success, t_s - pickupStarted_s_, outcome->detail});
             lastCycleSucceeded_ = outcome->success;
             if (attempts_ >= config_.maxPickupAttempts) {
                 finishPickup(t_s);

@@ -24,7 +24,7 @@ struct FrameVerdict {
 
 struct Detection {
     double t_s = 0.0;
-    std::uint32_t id = 0;        ///< detection counter since start
+    std::uint32_t id = 0;        ///< detection counter since start: 1 for the first
     Point2 position_m;           ///< estimated centre of the patch that triggered, local ENU
     Point2 target_m;             ///< where the rake is sent: the located item, local ENU
     bool located = false;        ///< target_m came from the classifier's location in the frame
