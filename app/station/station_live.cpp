@@ -108,7 +108,8 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
     // Trials: RunController calls these when a run starts and ends.
     live_->run().setRecordHooks(ui::live::recordTrialsIn(*recorder_, QStringLiteral(PARKBOT_VERSION_STRING),
                                                          [this](records::TrialHeader& h) {
-        h.robotName = live_->connection().url().toStdString();
+        // Named as parkbot trial names its robots (the filter of the review window lists them).
+        h.robotName = demo_ ? "simulated robot" : "robot on " + live_->connection().url().toStdString();
         h.modelVersion = robotModel_.toStdString(); // empty: the robot has not named its model
         if (robotRule_) // else the software's defaults, as recordTrialsIn fills them in
             h.thresholdsJson = ui::live::thresholdsJson(*robotRule_).toStdString();

@@ -436,6 +436,7 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     const auto [row, counts] = onlyTrial(o.databasePath);
     QVERIFY2(row.id > 0, "not exactly one trial recorded");
     QCOMPARE(row.outcome, std::string("e-stopped"));
+    QCOMPARE(row.robotName, std::string("simulated robot")); // it was "udp://:PORT"
     QVERIFY(counts.poses > 10);
     QVERIFY(counts.classifications > 100);
     QVERIFY(counts.frames > 100);
