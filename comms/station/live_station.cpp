@@ -10,6 +10,7 @@ LiveStation::LiveStation(QSettings* settings, QObject* parent)
         // One monitor per link (it reads the link's statistics).
         monitor_ = std::make_unique<RobotMonitor>(*connection_->link());
         connect(monitor_.get(), &RobotMonitor::snapshotChanged, &readiness_, &Readiness::setSnapshot);
+        connect(monitor_.get(), &RobotMonitor::planDigest, &run_, &RunController::robotReportedDigest);
         readiness_.setLinkOpen(true);
         emit monitorChanged(monitor_.get());
     });
@@ -30,6 +31,7 @@ LiveStation::LiveStation(QSettings* settings, QObject* parent)
     connect(&run_, &RunController::fieldLoadedChanged, &readiness_, &Readiness::setFieldLoaded);
     connect(&run_, &RunController::fieldUploadedChanged, &readiness_, &Readiness::setFieldUploaded);
     connect(&run_, &RunController::digestsAgreeChanged, &readiness_, &Readiness::setDigestsAgree);
+    connect(&run_, &RunController::estopOwedChanged, &readiness_, &Readiness::setEStopOwed);
     connect(&run_, &RunController::roundTrip, this, [this](double ms) {
         if (monitor_)
             monitor_->noteRoundTrip(ms);

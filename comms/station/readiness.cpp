@@ -4,6 +4,8 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+
 namespace parkbot::comms::station {
 
 using mission::MissionState;
@@ -25,6 +27,7 @@ QString readinessName(ReadinessState s)
     case ReadinessState::LinkLost: return tr("Link lost");
     case ReadinessState::Done: return tr("Done");
     case ReadinessState::EStopLatched: return tr("E-stop latched");
+    case ReadinessState::EStopNotDelivered: return tr("E-stop not delivered");
     }
     return {};
 }
@@ -32,6 +35,17 @@ QString readinessName(ReadinessState s)
 ReadinessReport evaluateReadiness(const ReadinessInputs& in)
 {
     ReadinessReport r;
+    const RobotSnapshot& s = in.robot;
+    if (in.estopOwed) {
+        // Whatever else is true, the operator's e-stop has not reached the robot.
+        r.state = ReadinessState::EStopNotDelivered;
+        r.reasons << tr("sent again until the robot answers");
+        if (!in.linkOpen)
+            r.reasons << tr("no link open");
+        else if (!s.linkAlive)
+            r.reasons << tr("no heartbeat from robot %1 for %2 s").arg(s.sysid).arg(std::max(3, int(s.lastHeard_s)));
+        return r;
+    }
     if (!in.linkOpen) {
         r.state = ReadinessState::NotConnected;
         r.reasons << tr("no link open");
@@ -42,10 +56,11 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
         r.reasons << tr("waiting for a robot's heartbeat");
         return r;
     }
-    const RobotSnapshot& s = in.robot;
     if (!s.linkAlive) {
+        // Counting on (the snapshot comes every second): "for 3 s" stayed on through a
+        // 100 s outage.
         r.state = ReadinessState::LinkLost;
-        r.reasons << tr("no heartbeat from robot %1 for 3 s").arg(s.sysid);
+        r.reasons << tr("no heartbeat from robot %1 for %2 s").arg(s.sysid).arg(std::max(3, int(s.lastHeard_s)));
         return r;
     }
     const auto mode = static_cast<MissionState>(s.missionState);
@@ -109,6 +124,7 @@ void Readiness::setSnapshot(const RobotSnapshot& s) { in_.robot = s; update(); }
 void Readiness::setFieldLoaded(bool loaded) { in_.fieldLoaded = loaded; update(); }
 void Readiness::setFieldUploaded(bool uploaded) { in_.fieldUploaded = uploaded; update(); }
 void Readiness::setDigestsAgree(bool agree) { in_.digestsAgree = agree; update(); }
+void Readiness::setEStopOwed(bool owed) { in_.estopOwed = owed; update(); }
 
 void Readiness::update()
 {

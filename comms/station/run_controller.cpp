@@ -37,9 +37,12 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
     disconnect(stateConnection_);
     disconnect(transmitConnection_);
     disconnect(progressConnection_);
+    disconnect(regainConnection_);
     delete preparation_;
     preparation_ = nullptr;
-    estopSender_.reset();
+    uploading_ = false;
+    estopSender_.reset(); // its pending e-stop ends unanswered with it, still owed
+    estopInFlight_ = false;
     keyOf_.clear();
     if (trialId_)
         endTrial(QStringLiteral("interrupted"));
@@ -57,6 +60,12 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
         report(QStringLiteral("estop"), CommandState::Pending, attempt, -1, tr("sent"));
     });
     stateConnection_ = connect(v, &vehicle::VehicleSession::stateChanged, this, &RunController::onVehicleState);
+    regainConnection_ = connect(v, &vehicle::VehicleSession::linkRegained, this, [this] {
+        if (estopOwed_ && !estopInFlight_)
+            sendEStop();
+    });
+    if (estopOwed_) // heard anew (a new session after a restart or a reconnection)
+        sendEStop();
     // A command the robot answers IN_PROGRESS (the rake cycle) stays pending with its progress.
     progressConnection_ = connect(&v->commands(), &vehicle::CommandSender::progress, this,
                                   [this](quint64 id, std::uint16_t, int percent) {
@@ -139,6 +148,7 @@ void RunController::upload()
     connect(preparation_, &RobotPreparation::finished, this, [this, key, clock](bool ok, const QString& error) {
         const double ms = double(clock->nsecsElapsed()) * 1e-6;
         delete clock;
+        uploading_ = false;
         if (ok) {
             setUploaded(true, true);
             report(key, CommandState::Acknowledged, 1, ms, tr("plan digests agree: %1").arg(stationDigest()));
@@ -150,6 +160,7 @@ void RunController::upload()
                 endTrial(QStringLiteral("failed"), tr("upload failed: %1").arg(error));
         }
     });
+    uploading_ = true;
     preparation_->start();
 }
 
@@ -177,8 +188,18 @@ void RunController::send(const QString& key, std::uint16_t command, std::initial
         } else {
             const QString why = o.acked ? tr("refused by the robot (%1)").arg(QString::fromLatin1(vehicle::mavResultName(o.result)))
                                         : tr("no answer after %1 attempts").arg(o.attempts);
+            if (key == QStringLiteral("estop") && !o.acked && estopOwed_) {
+                // Not delivered: never a mere failure. Keep sending while the robot is heard,
+                // else when it is heard again.
+                report(key, CommandState::Failed, o.attempts, ms,
+                       tr("NOT DELIVERED (%1): sent again as soon as the robot is heard").arg(why));
+                emit message(2, tr("E-stop NOT delivered: %1. The station sends it again as soon as the robot is heard.").arg(why));
+                if (vehicle_ && vehicle_->state().linkAlive)
+                    sendEStop();
+                return;
+            }
             report(key, CommandState::Failed, o.attempts, ms, why);
-            emit message(4, tr("%1: %2").arg(key, why));
+            emit message(key == QStringLiteral("estop") ? 2 : 4, tr("%1: %2").arg(key, why));
         }
     };
     // param7 (reserved in every command sent here) carries a nonce: the robot's CommandReceiver
@@ -196,7 +217,13 @@ void RunController::send(const QString& key, std::uint16_t command, std::initial
     nonce_ = nonce_ % 1000000 + 1;
     c.param7 = static_cast<float>(nonce_);
     if (viaEStopSender) {
-        estopSender_->send(c, done);
+        estopInFlight_ = true;
+        estopSender_->send(c, [this, done](const vehicle::CommandOutcome& o) {
+            estopInFlight_ = false;
+            if (o.success() || o.acked)
+                setEStopOwed(false); // heard: accepted (or refused, which resending cannot change)
+            done(o);
+        });
         return;
     }
     auto idHolder = std::make_shared<quint64>(0); // the id is known only once send() returns
@@ -222,7 +249,32 @@ void RunController::abort()
 void RunController::estop()
 {
     pendingOutcome_ = QStringLiteral("e-stopped");
+    setEStopOwed(true);
+    sendEStop();
+}
+
+void RunController::sendEStop()
+{
     send(QStringLiteral("estop"), cmd::kComponentArmDisarm, {0.0f, kForceDisarmMagic}, true);
+}
+
+void RunController::setEStopOwed(bool owed)
+{
+    if (owed == estopOwed_)
+        return;
+    estopOwed_ = owed;
+    emit estopOwedChanged(owed);
+}
+
+void RunController::robotReportedDigest(const QString& digest, int)
+{
+    if (!uploaded_ || uploading_ || digest.isEmpty() || digest == stationDigest())
+        return; // an upload under way checks the digest itself
+    setUploaded(false, false);
+    const QString why = tr("the robot now reports plan %1, not the uploaded %2 (it restarted, or another station uploaded): upload the field again")
+                            .arg(digest, stationDigest());
+    report(QStringLiteral("upload"), CommandState::Failed, 0, -1, why);
+    emit message(3, tr("Plan no longer on the robot: %1").arg(why));
 }
 void RunController::resetEStop() { send(QStringLiteral("reset-estop"), cmd::kUser1, {kUserResetEStop}); }
 void RunController::rakeCycle() { send(QStringLiteral("rake"), kCmdPickupHardware, {kPickupRakeCycle}); }
@@ -230,6 +282,8 @@ void RunController::setBrush(bool on) { send(QStringLiteral("brush"), kCmdPickup
 
 void RunController::onVehicleState(const vehicle::VehicleState& s)
 {
+    if (estopOwed_ && s.customMode == static_cast<std::uint32_t>(MissionState::EStopped))
+        setEStopOwed(false); // the robot says it is e-stopped: delivered, whatever the ack did
     if (s.customMode == lastMode_)
         return;
     const auto from = static_cast<MissionState>(lastMode_);

@@ -8,7 +8,9 @@
 //  - the trial opens at the upload, so upload, arm and start are among its commands
 //    (`parkbot trials show ID --json` counts.commands); operator and thresholds are recorded;
 //  - a station closing mid-run ends the trial "aborted" with the note "station closed", and the
-//    robot is told to abort.
+//    robot is told to abort;
+//  - an e-stop pressed while the robot is not heard (SIGSTOP) is owed and delivered when it is
+//    heard again; a restarted robot (SIGKILL, a new process) undoes the upload.
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/station/live_station.hpp"
@@ -32,6 +34,8 @@
 #include <QTest>
 
 #include <sqlite3.h>
+
+#include <csignal>
 
 #include <cmath>
 
@@ -144,6 +148,8 @@ private slots:
     void thumbnailCaptionHasItsFramesVerdict();
     void rakeBrushGnssAndTheTrialsCommands();
     void closingTheStationEndsTheTrial();
+    void regressionEStopDuringAnOutageIsDeliveredWhenTheLinkReturns();
+    void regressionARestartedRobotIsNotReadyForTheOldUpload();
 };
 
 void TestStationLiveRun::thumbnailCaptionHasItsFramesVerdict()
@@ -332,6 +338,91 @@ void TestStationLiveRun::closingTheStationEndsTheTrial()
     QCOMPARE(shown.value(QStringLiteral("error")).toString(), QStringLiteral("station closed"));
     QVERIFY(!shown.value(QStringLiteral("ended_utc")).toString().isEmpty());
     robot.stop(1000);
+}
+
+// An e-stop pressed while the robot was not heard (its process stopped: a dead radio) failed
+// after its 60 copies, was logged as a warning, and the robot drove on when it was heard again.
+void TestStationLiveRun::regressionEStopDuringAnOutageIsDeliveredWhenTheLinkReturns()
+{
+    Desk desk;
+    QVERIFY(desk.open());
+    const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
+    QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
+    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
+    OnboardProcess robot(simOptions(5));
+    robot.start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    RunController& run = desk.station.run();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
+    run.upload();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
+    run.arm();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("arm"), RunController::CommandState::Acknowledged), 5000);
+    run.start();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 20000);
+
+    const pid_t pid = static_cast<pid_t>(robot.processId());
+    QVERIFY(pid > 0);
+    QCOMPARE(::kill(pid, SIGSTOP), 0);
+    Readiness& readiness = desk.station.readiness();
+    QTRY_COMPARE_WITH_TIMEOUT(int(readiness.report().state), int(ReadinessState::LinkLost), 6000);
+    run.estop();
+    QVERIFY(run.estopOwed());
+    QCOMPARE(int(readiness.report().state), int(ReadinessState::EStopNotDelivered));
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.sawDetail(QStringLiteral("estop"), QStringLiteral("NOT DELIVERED")), 8000);
+    QVERIFY(run.estopOwed());
+    QCOMPARE(int(readiness.report().state), int(ReadinessState::EStopNotDelivered));
+    // The outage counts on in the line (it said "for 3 s" throughout).
+    QTRY_VERIFY_WITH_TIMEOUT(readiness.report().reasons.join(QLatin1Char(' ')).contains(QRegularExpression(QStringLiteral("for ([6-9]|\\d\\d) s"))), 8000);
+
+    QCOMPARE(::kill(pid, SIGCONT), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::EStopped), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(!run.estopOwed(), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(int(readiness.report().state), int(ReadinessState::EStopLatched), 5000);
+    desk.station.connection().disconnectLink();
+    robot.stop(1000);
+}
+
+// After the robot process restarted (it plans its own field again), the readiness line said
+// READY and Upload still "plan digests agree": arm and start ran a plan the station had not sent.
+void TestStationLiveRun::regressionARestartedRobotIsNotReadyForTheOldUpload()
+{
+    Desk desk;
+    QVERIFY(desk.open());
+    const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
+    planning::PlannerParams params = autonomy::defaultMissionPlanner();
+    params.angle_deg = 30.0; // not the robot's own plan of its file
+    QVERIFY(desk.station.setField(loaded.fields.front(), params));
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
+    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
+    auto robot = std::make_unique<OnboardProcess>(simOptions(5));
+    robot->start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    RunController& run = desk.station.run();
+    Readiness& readiness = desk.station.readiness();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
+    run.upload();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(int(readiness.report().state), int(ReadinessState::Ready), 10000);
+
+    QCOMPARE(::kill(static_cast<pid_t>(robot->processId()), SIGKILL), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!robot->running(), 5000);
+    robot = std::make_unique<OnboardProcess>(simOptions(5));
+    robot->start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Failed), 20000);
+    QVERIFY2(desk.commands.last(QStringLiteral("upload"))->detail.contains(QStringLiteral("upload the field again")),
+             qPrintable(desk.commands.last(QStringLiteral("upload"))->detail));
+    QVERIFY(!run.fieldUploaded());
+    QTRY_VERIFY_WITH_TIMEOUT(readiness.report().state != ReadinessState::LinkLost, 10000);
+    QCOMPARE(int(readiness.report().state), int(ReadinessState::NotReady));
+    QVERIFY2(readiness.report().reasons.contains(QStringLiteral("field not uploaded")), qPrintable(readiness.report().reasons.join(QLatin1Char('|'))));
+    // Uploading again makes it ready.
+    run.upload();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(int(readiness.report().state), int(ReadinessState::Ready), 10000);
+    desk.station.connection().disconnectLink();
+    robot->stop(1000);
 }
 
 QTEST_MAIN(TestStationLiveRun)

@@ -28,6 +28,7 @@ Look lookOf(ReadinessState s)
     case ReadinessState::LinkLost: return {"\u26A0", QColor(255, 120, 0), Qt::black};      // ⚠
     case ReadinessState::Done: return {"\u25A0", QColor(30, 30, 30), Qt::white};           // ■
     case ReadinessState::EStopLatched: return {"\u2716", QColor(200, 0, 0), Qt::white};   // ✖
+    case ReadinessState::EStopNotDelivered: return {"\u26A0", QColor(200, 0, 0), Qt::white}; // ⚠
     }
     return {"?", Qt::black, Qt::white};
 }

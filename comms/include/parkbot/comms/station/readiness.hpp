@@ -1,6 +1,7 @@
 #pragma once
 // Whether the robot may be started, in one line the operator reads at a glance: Not connected /
-// Not ready (with every reason) / Ready / Running / Paused / Link lost / Done / E-stop latched. A pure function of
+// Not ready (with every reason) / Ready / Running / Paused / Link lost / Done / E-stop latched /
+// E-stop not delivered (pressed, not yet acknowledged: above every other state). A pure function of
 // what the station knows (evaluateReadiness), and a QObject that re-evaluates it when an input
 // changes and says so only when the line changes.
 
@@ -12,11 +13,11 @@
 
 namespace parkbot::comms::station {
 
-enum class ReadinessState { NotConnected, NotReady, Ready, Running, Paused, LinkLost, Done, EStopLatched };
-inline constexpr ReadinessState kAllReadinessStates[] = {ReadinessState::NotConnected, ReadinessState::NotReady,
-                                                         ReadinessState::Ready,        ReadinessState::Running,
-                                                         ReadinessState::Paused,       ReadinessState::LinkLost,
-                                                         ReadinessState::Done,         ReadinessState::EStopLatched};
+enum class ReadinessState { NotConnected, NotReady, Ready, Running, Paused, LinkLost, Done, EStopLatched, EStopNotDelivered };
+inline constexpr ReadinessState kAllReadinessStates[] = {
+    ReadinessState::NotConnected, ReadinessState::NotReady, ReadinessState::Ready,
+    ReadinessState::Running,      ReadinessState::Paused,   ReadinessState::LinkLost,
+    ReadinessState::Done,         ReadinessState::EStopLatched, ReadinessState::EStopNotDelivered};
 
 struct ReadinessInputs {
     bool linkOpen = false;
@@ -25,6 +26,7 @@ struct ReadinessInputs {
     bool fieldLoaded = false;   ///< the station has a field to run
     bool fieldUploaded = false; ///< parameters and fence accepted by the robot
     bool digestsAgree = false;  ///< the robot's plan digest is the station's own
+    bool estopOwed = false;     ///< an e-stop pressed and not yet acknowledged (RunController)
     double minBattery_pct = 20.0;
     bool requireRtkFixed = true;
 };
@@ -53,6 +55,7 @@ public slots:
     void setFieldLoaded(bool loaded);
     void setFieldUploaded(bool uploaded);
     void setDigestsAgree(bool agree);
+    void setEStopOwed(bool owed);
 
 signals:
     /// state: ReadinessState as int; text: readinessName(state); reasons: one line each.

@@ -8,6 +8,11 @@
 // E-stop has a CommandSender of its own with a 50 ms resend interval: it never queues behind
 // another command with the same number (an arm or disarm is MAV_CMD 400 too), and at 30 % loss a
 // copy gets through within 150 ms with p = 0.99. It is latched on the robot until cleared.
+// An e-stop the robot has not acknowledged is owed (estopOwed()): when its 60 copies go
+// unanswered (a dead radio) it is sent again at once while the robot is still heard, and
+// again whenever it is heard anew (linkRegained, a new session), until the robot acknowledges it
+// or reports itself e-stopped. It once lost an e-stop pressed during an outage: the robot
+// drove on when the link came back.
 //
 // A run is a trial from its upload on (so the parameters, the fence, arm and start are in it):
 // the record hooks, when set, are called when the upload begins (or at a start acknowledged
@@ -67,6 +72,10 @@ public:
     bool fieldUploaded() const { return uploaded_; }
     void setRecordHooks(TrialRecordHooks hooks) { hooks_ = std::move(hooks); }
     qint64 currentTrial() const { return trialId_; }
+    /// An e-stop was pressed and the robot has not yet acknowledged it.
+    bool estopOwed() const { return estopOwed_; }
+    /// A run is under way (started and not ended): closing the station would abort it.
+    bool runUnderWay() const { return trialId_ != 0 && runStarted_; }
     /// The station is closing: a trial under way ends "aborted" with this note, and a robot that
     /// is running is told to abort (one transmission). Call before the link closes.
     void stationClosing(const QString& note);
@@ -83,6 +92,10 @@ public slots:
     void resetEStop();
     void rakeCycle();
     void setBrush(bool on);
+    /// The plan digest the robot reports (PARKBOT_PLAN_DIGEST) whenever it changes: a digest
+    /// other than the one uploaded (the robot restarted, another station uploaded) undoes the
+    /// upload, so the readiness line stops saying READY for a plan the robot does not have.
+    void robotReportedDigest(const QString& digest, int waypoints);
 
 signals:
     /// state: CommandState as int; attempts: transmissions so far; latency_ms: first
@@ -94,6 +107,7 @@ signals:
     void fieldLoadedChanged(bool loaded);
     void fieldUploadedChanged(bool uploaded);
     void digestsAgreeChanged(bool agree);
+    void estopOwedChanged(bool owed);
     /// A command answered at its first attempt: the link's round trip, ms.
     void roundTrip(double ms);
     void trialStarted(qint64 trialId);
@@ -108,11 +122,13 @@ private:
     void openTrial();
     void endTrial(const QString& outcome, const QString& error = {});
     void setUploaded(bool uploaded, bool agree);
+    void sendEStop();
+    void setEStopOwed(bool owed);
 
     link::MavlinkLink* link_ = nullptr;
     QPointer<vehicle::VehicleSession> vehicle_;
     std::unique_ptr<vehicle::CommandSender> estopSender_;
-    QMetaObject::Connection stateConnection_, transmitConnection_, progressConnection_;
+    QMetaObject::Connection stateConnection_, transmitConnection_, progressConnection_, regainConnection_;
     std::optional<Field> field_;
     planning::PlannerParams params_;
     std::unique_ptr<planning::CoveragePlan> plan_;
@@ -127,6 +143,9 @@ private:
     QString pendingOutcome_; ///< set by abort / e-stop, used when the run ends
     std::uint32_t lastMode_ = 0;
     std::uint32_t nonce_ = 0; ///< param7 of each new command (1..1e6, exact in a float)
+    bool estopOwed_ = false;
+    bool estopInFlight_ = false; ///< copies of an e-stop are being sent now
+    bool uploading_ = false;     ///< preparation_ is at work
 };
 
 } // namespace parkbot::comms::station
