@@ -276,8 +276,18 @@ void MainWindow::saveLayout()
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (!closingWithoutQuestions_ && closeGuard_ && !closeGuard_()) {
+        event->ignore();
+        return;
+    }
     saveLayout();
     QMainWindow::closeEvent(event);
+}
+
+void MainWindow::closeWithoutQuestions()
+{
+    closingWithoutQuestions_ = true;
+    close();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)

@@ -1,6 +1,7 @@
 // parkbot-station: the ground station GUI. Parses the command line (DESIGN.md §8) and runs a
 // Station (station.hpp), which wires the windows, the records and the links together.
 #include "station.hpp"
+#include "parkbot/ui/main_window.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -100,10 +101,11 @@ int main(int argc, char* argv[])
     std::signal(SIGTERM, onStopSignal);
     std::signal(SIGINT, onStopSignal);
     QTimer stopWatch;
-    QObject::connect(&stopWatch, &QTimer::timeout, &app, [&err] {
+    QObject::connect(&stopWatch, &QTimer::timeout, &app, [&err, &station] {
         if (const int sig = stopSignal.exchange(0)) {
             err << "parkbot-station: " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ", closing\n";
             err.flush();
+            station.window()->closeWithoutQuestions(); // a signal does not wait for an answer
             QApplication::closeAllWindows();
             QApplication::quit();
         }

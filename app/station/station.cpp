@@ -1,6 +1,7 @@
 #include "station.hpp"
 
 #include "station_live.hpp"
+#include "parkbot/comms/station/live_station.hpp"
 #include "station_review.hpp"
 
 #include "parkbot/core/error.hpp"
@@ -29,6 +30,7 @@
 #include <QHash>
 #include <QLabel>
 #include <QMenu>
+#include <QMessageBox>
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -56,6 +58,21 @@ Station::Station(StationOptions options, QObject* parent)
     , window_(std::make_unique<ui::MainWindow>())
 {
     buildPart1();
+    window_->setCloseGuard([this] { return mayClose(); });
+}
+
+bool Station::mayClose()
+{
+    if (live_ && live_->live().run().runUnderWay()) {
+        const QString question = tr("A run is under way. Closing the station tells the robot to abort it and ends the trial. Close anyway?");
+        const bool close = closeConfirm_ ? closeConfirm_(question)
+                                         : QMessageBox::question(window_.get(), tr("Run under way"), question,
+                                                                 QMessageBox::Close | QMessageBox::Cancel, QMessageBox::Cancel)
+                                               == QMessageBox::Close;
+        if (!close)
+            return false;
+    }
+    return editor_->mayDiscard(tr("Quit and throw away the unsaved changes of the field?"));
 }
 
 Station::~Station()

@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <memory>
 
 namespace parkbot::records {
@@ -73,6 +74,15 @@ public:
     /// Replaces the map background (see map/background_factory.hpp); false with a message.
     bool setBackground(const QString& spec);
 
+    /// How closing the window asks whether to abort a run under way (default: a question box;
+    /// tests answer it themselves). Unsaved field edits are asked through the editor's own
+    /// discard confirmation.
+    using CloseConfirmation = std::function<bool(const QString& question)>;
+    void setCloseConfirmation(CloseConfirmation confirm) { closeConfirm_ = std::move(confirm); }
+    /// What the window's close guard answers: a run under way or unsaved field edits are asked
+    /// about first.
+    bool mayClose();
+
 signals:
     /// Something the operator should know about (also in the messages panel).
     void stationEvent(int severity, const QString& text);
@@ -101,6 +111,7 @@ private:
     ui::planning::PlanningPanel* planning_ = nullptr;
     ui::livemap::MessagesPanel* messages_ = nullptr;
     StationLive* live_ = nullptr;
+    CloseConfirmation closeConfirm_;
     bool planOnValid_ = false;
     bool discardPlanOnOpen_ = false; ///< set while a file opens: the old plan goes at its first validity change
 };

@@ -24,6 +24,7 @@
 #include "parkbot/records/utc_time.hpp"
 #include "parkbot/ui/live/capture_panel.hpp"
 #include "parkbot/ui/live/command_panel.hpp"
+#include "parkbot/ui/live/estop_key.hpp"
 #include "parkbot/ui/live/connection_widget.hpp"
 #include "parkbot/ui/live/manual_drive_controller.hpp"
 #include "parkbot/ui/live/readiness_bar.hpp"
@@ -184,10 +185,10 @@ void StationLive::buildPanels()
     if (QShortcut* own = commands_->estopShortcut())
         own->setEnabled(false);
     commands_->setCompactEStop(true); // the big one is beside the readiness line
-    auto* f1 = new QShortcut(QKeySequence(Qt::Key_F1), &window_);
-    f1->setContext(Qt::ApplicationShortcut);
-    f1->setObjectName(QStringLiteral("estopShortcut"));
-    connect(f1, &QShortcut::activated, &live_->run(), &comms::station::RunController::estop);
+    // F1 from every window, a modal dialog's included (a shortcut is blocked by the dialog).
+    auto* f1 = new ui::live::EStopKey(&window_);
+    f1->setObjectName(QStringLiteral("estopKey"));
+    connect(f1, &ui::live::EStopKey::pressed, &live_->run(), &comms::station::RunController::estop);
     connect(&live_->run(), &comms::station::RunController::fieldLoadedChanged, status_,
             [this] { status_->setStationDigest(live_->run().stationDigest()); });
 

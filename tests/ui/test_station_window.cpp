@@ -42,6 +42,8 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QDoubleSpinBox>
+#include <QTimer>
+#include <QMessageBox>
 #include <QComboBox>
 #include <QWheelEvent>
 #include <QPushButton>
@@ -69,6 +71,8 @@ private slots:
     void regressionOpeningAnotherFieldDropsTheOldPlan();
     void regressionWheelOverAPanelDoesNotChangeItsNumbers();
     void regressionToolbarEStopActsOnPress();
+    void regressionF1StopsTheRobotWhileADialogIsOpen();
+    void regressionQuitAsksBeforeLosingFieldEdits();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -294,6 +298,59 @@ void TestStationWindow::regressionToolbarEStopActsOnPress()
     QCOMPARE(sent.size(), 1); // and not a second time on the release
 }
 
+// Found in an audit: F1 over the Open field dialog (modal) did nothing while the robot ran; the
+// window's shortcut was blocked by the dialog.
+void TestStationWindow::regressionF1StopsTheRobotWhileADialogIsOpen()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QSignalSpy sent(&s.live()->live().run(), &comms::station::RunController::commandChanged);
+    QMessageBox box(QMessageBox::Question, QStringLiteral("A dialog"), QStringLiteral("Modal"), QMessageBox::Cancel, s.window());
+    bool sawModal = false;
+    QTimer::singleShot(200, &box, [&] {
+        QWidget* modal = QApplication::activeModalWidget();
+        sawModal = modal == &box;
+        QTest::keyClick(modal ? modal : &box, Qt::Key_F1);
+        box.reject();
+    });
+    box.exec();
+    QVERIFY(sawModal);
+    QVERIFY(!sent.isEmpty()); // no robot: the command fails at once, but F1 sent it
+    QCOMPARE(sent.first().at(0).toString(), QStringLiteral("estop"));
+    // One press, one e-stop (the key's shortcut override is not a second).
+    QCOMPARE(sent.size(), 1);
+    QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
+    QCOMPARE(sent.size(), 2);
+}
+
+// Found in an audit: File > Quit closed the station at once over a field with unsaved edits (Open
+// asked; Quit did not), and over a running mission (which it aborts).
+void TestStationWindow::regressionQuitAsksBeforeLosingFieldEdits()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+    QVERIFY(s.window()->close()); // nothing unsaved: closes without a question
+    s.window()->show();
+    s.editor()->beginEdit();
+    QVERIFY(s.editor()->renameField(QStringLiteral("Renamed lawn")));
+    QStringList asked;
+    bool answer = false;
+    s.editor()->setDiscardConfirmation([&](const QString& q) {
+        asked << q;
+        return answer;
+    });
+    QVERIFY(!s.window()->close());
+    QVERIFY(s.window()->isVisible());
+    QCOMPARE(asked.size(), 1);
+    QVERIFY2(asked.first().contains(QStringLiteral("unsaved")), qPrintable(asked.first()));
+    answer = true;
+    QVERIFY(s.window()->close());
+    QCOMPARE(asked.size(), 2);
+}
+
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
 // and bringing them back took seven ticks in View > Panels. One action restores the layout.
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
@@ -427,6 +484,15 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QTRY_VERIFY_WITH_TIMEOUT(QLineF(first, robot->robotItem()->scenePos()).length() > 0.5, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->frameCount() > 20, 30000);
     QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->detectionCount() > 0, 90000);
+    QCOMPARE(int(live->live().readiness().report().state), int(comms::station::ReadinessState::Running));
+    // Closing the window during the run asks first (it would abort the run); "no" keeps it going.
+    QString asked;
+    s.setCloseConfirmation([&](const QString& q) {
+        asked = q;
+        return false;
+    });
+    QVERIFY(!s.window()->close());
+    QVERIFY2(asked.contains(QStringLiteral("run is under way")), qPrintable(asked));
     QCOMPARE(int(live->live().readiness().report().state), int(comms::station::ReadinessState::Running));
     QSignalSpy ended(&live->live().run(), &comms::station::RunController::trialEnded);
     QTest::keyClick(s.window()->mapView(), Qt::Key_F1); // the application-wide e-stop

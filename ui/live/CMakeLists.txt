@@ -11,6 +11,7 @@ add_library(parkbot_ui_live STATIC
   manual_drive_controller.cpp
   trial_recording.cpp
   capture_panel.cpp
+  estop_key.cpp
   ../include/parkbot/ui/live/hold_button.hpp
   ../include/parkbot/ui/live/readiness_bar.hpp
   ../include/parkbot/ui/live/status_panel.hpp
@@ -19,6 +20,7 @@ add_library(parkbot_ui_live STATIC
   ../include/parkbot/ui/live/manual_drive_controller.hpp
   ../include/parkbot/ui/live/trial_recording.hpp
   ../include/parkbot/ui/live/capture_panel.hpp
+  ../include/parkbot/ui/live/estop_key.hpp
 )
 target_include_directories(parkbot_ui_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(parkbot_ui_live PUBLIC parkbot_comms parkbot_core parkbot_records Qt6::Widgets)

@@ -168,6 +168,11 @@ QRectF FieldEditorController::fieldSceneRect() const
     return layer_->sceneExtent();
 }
 
+bool FieldEditorController::mayDiscard(const QString& question)
+{
+    return !(isDirty() || hasUnsavedEdits()) || confirm(question);
+}
+
 bool FieldEditorController::confirm(const QString& question)
 {
     if (confirm_)

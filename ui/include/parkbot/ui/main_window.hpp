@@ -9,6 +9,8 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <functional>
+
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -30,6 +32,13 @@ public:
 
     map::MapView* mapView() const { return map_; }
     const Units& units() const { return units_; }
+
+    /// Asked when the operator closes the window (File > Quit, the close button): false keeps it
+    /// open. Quit used to drop unsaved field edits and abort a running mission without a word.
+    using CloseGuard = std::function<bool()>;
+    void setCloseGuard(CloseGuard guard) { closeGuard_ = std::move(guard); }
+    /// Closes without asking the guard (SIGTERM, SIGINT).
+    void closeWithoutQuestions();
 
     /// Adds a dock (objectName must be set: it keys the saved layout). Returns it.
     QDockWidget* addPanel(QWidget* panel, const QString& title, Qt::DockWidgetArea area, const QString& objectName);
@@ -74,6 +83,8 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    CloseGuard closeGuard_;
+    bool closingWithoutQuestions_ = false;
     void buildMenus();
     void rebuildRecentMenu();
     void chooseBackground();

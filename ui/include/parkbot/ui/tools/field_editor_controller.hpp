@@ -61,6 +61,9 @@ public:
     /// Default: a question box. Tests answer it themselves.
     using Confirmation = std::function<bool(const QString& question)>;
     void setDiscardConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
+    /// True when nothing unsaved would be lost, or the operator agrees to lose it (asked
+    /// `question` through the confirmation).
+    bool mayDiscard(const QString& question);
 
     // Actions for menus and the toolbar (enabled as the mode allows), in menu order:
     // new, edit, save edits, cancel edits | undo, redo | draw boundary, draw obstacle,
