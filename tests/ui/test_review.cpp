@@ -237,6 +237,7 @@ private slots:
     void replaysTheRecordedPoseByTime();
     void deleteAsksAndRemovesTheRow();
     void notesAreSavedInTheFile();
+    void regressionTypedNotesAreKeptWhenLeavingTheTrial();
     void exportsTheOpenedTrial();
     void stationOpensReviewOnItsDatabase();
 
@@ -561,6 +562,38 @@ void TestReview::notesAreSavedInTheFile()
     }
     SqliteTrialStore reader(db_.toStdString(), {true});
     QCOMPARE(QString::fromStdString(reader.trial(id)->notes), text);
+}
+
+// Found in an audit: notes typed into a trial were thrown away without a question when another
+// trial was opened or the window closed (only Save notes wrote them).
+void TestReview::regressionTypedNotesAreKeptWhenLeavingTheTrial()
+{
+    records::TrialId a = 0, b = 0;
+    {
+        SqliteTrialStore w(db_.toStdString());
+        a = writeTrial(w, {records::isoUtcFromMicros(kT0), "paper-trial-field", "sim 1", "completed"}, field_);
+        b = writeTrial(w, {records::isoUtcFromMicros(kT0 + 3600000000LL), "paper-trial-field", "sim 1", "completed"}, field_);
+    }
+    {
+        SqliteTrialStore store(db_.toStdString(), {false, false, 0, false});
+        ReviewWindow w(store);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openTrial(a));
+        QSignalSpy saved(&w, &ReviewWindow::notesSaved);
+        QVERIFY(w.openTrial(b)); // nothing typed: nothing written
+        QCOMPARE(saved.count(), 0);
+        QVERIFY(w.openTrial(a));
+        QTest::keyClicks(w.notesEdit(), QStringLiteral("left for trial b"));
+        QVERIFY(w.openTrial(b));
+        QCOMPARE(saved.count(), 1);
+        QTest::keyClicks(w.notesEdit(), QStringLiteral("typed, then closed"));
+        w.close();
+        QCOMPARE(saved.count(), 2);
+    }
+    SqliteTrialStore reader(db_.toStdString(), {true});
+    QCOMPARE(QString::fromStdString(reader.trial(a)->notes), QStringLiteral("left for trial b"));
+    QCOMPARE(QString::fromStdString(reader.trial(b)->notes), QStringLiteral("typed, then closed"));
 }
 
 void TestReview::exportsTheOpenedTrial()

@@ -388,6 +388,7 @@ bool ReviewWindow::openSelected()
 
 bool ReviewWindow::openTrial(records::TrialId id)
 {
+    saveNotesIfChanged(); // the trial being left keeps what was typed
     QString error;
     if (!replay_->open(store_, id, &error)) {
         title_->setText(tr("No trial open"));
@@ -408,6 +409,7 @@ bool ReviewWindow::openTrial(records::TrialId id)
                                      : QString::fromStdString(t.startedUtc)));
     timeline_->setEvents(replay_->events());
     notes_->setPlainText(QString::fromStdString(t.notes));
+    notesBaseline_ = notes_->toPlainText();
     replay_->fitToTrial();
     updateTime(replay_->clock()->time_us());
     updateActions();

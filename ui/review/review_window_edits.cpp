@@ -7,6 +7,7 @@
 #include "parkbot/ui/review/timeline_widget.hpp"
 #include "parkbot/ui/review/trials_table_model.hpp"
 
+#include <QCloseEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMessageBox>
@@ -144,10 +145,24 @@ bool ReviewWindow::saveNotes()
         showError(tr("Could not save the notes of trial %1: %2").arg(*id).arg(QString::fromUtf8(e.what())), true);
         return false;
     }
+    notesBaseline_ = text;
     statusBar()->showMessage(tr("Notes of trial %1 saved").arg(*id), 5000);
     refresh(); // the table's rows carry the notes too
     emit notesSaved(*id);
     return true;
+}
+
+bool ReviewWindow::saveNotesIfChanged()
+{
+    if (!currentTrialId() || notes_->toPlainText() == notesBaseline_)
+        return true;
+    return saveNotes();
+}
+
+void ReviewWindow::closeEvent(QCloseEvent* event)
+{
+    saveNotesIfChanged();
+    QMainWindow::closeEvent(event);
 }
 
 } // namespace parkbot::ui::review

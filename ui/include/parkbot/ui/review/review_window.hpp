@@ -100,6 +100,10 @@ public slots:
     bool deleteTrial();
     /// Saves the notes editor's text as the opened trial's notes.
     bool saveNotes();
+    /// Saves the notes when they differ from what was loaded or last saved (true when nothing
+    /// needed saving or it was saved). Opening another trial, deleting one and closing the window
+    /// call it: typed notes were lost without a word.
+    bool saveNotesIfChanged();
     /// Interprets the jump field's text (h:mm:ss, m:ss or seconds since the start) and jumps.
     bool jumpToText(const QString& text);
 
@@ -112,6 +116,9 @@ signals:
     void notesSaved(qint64 trialId);
     /// Something went wrong (also shown in the status bar).
     void errorOccurred(const QString& text);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildTable();
@@ -141,6 +148,7 @@ private:
     QLabel* clockTime_ = nullptr;
     QLineEdit* jump_ = nullptr;
     QPlainTextEdit* notes_ = nullptr;
+    QString notesBaseline_; ///< the opened trial's notes as loaded or last saved
     QPushButton* saveNotesButton_ = nullptr;
     QDockWidget* lastPanel_ = nullptr;
     QAction* openAction_ = nullptr;
