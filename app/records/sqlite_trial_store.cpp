@@ -232,16 +232,17 @@ void SqliteTrialStore::append(const RowBatch& b, bool reachDisk)
     }
 }
 
-void SqliteTrialStore::setFiguresFromTruth(TrialId id, const GroundTruthRow& truth)
+void SqliteTrialStore::setFiguresFromTruth(TrialId id, const GroundTruthRow& truth, bool replaceRecorded)
 {
     // A recorder that does not count Table IV itself (the station) gets the simulation's count;
-    // figures already there (`parkbot trial` writes its own) stay.
+    // figures already there (`parkbot trial` writes its own) stay, unless the operator's count
+    // replaces them (what the review window shows is then what list and show print).
     const TableIv f = tableIvFromTruth(truth);
     sql::Statement s(db_->handle(),
                      "UPDATE trials SET items = ?2, driven_over = ?3, detected = ?4, picked_of_detected = ?5, "
                      "removed_outside_chain = ?6, false_detections = ?7, distractors_picked = ?8, navigation = ?9, "
-                     "detection = ?10, pickup = ?11, total = ?12, duration_s = COALESCE(duration_s, ?13) "
-                     "WHERE id = ?1 AND navigation IS NULL");
+                     "detection = ?10, pickup = ?11, total = ?12, duration_s = COALESCE(duration_s, NULLIF(?13, 0)) "
+                     "WHERE id = ?1 AND (?14 OR navigation IS NULL)");
     s.bind(1, id).bind(2, f.items).bind(3, f.drivenOver).bind(4, f.detected).bind(5, f.pickedOfDetected);
     s.bind(6, f.removedOutsideChain).bind(7, f.falseDetections).bind(8, f.distractorsPicked);
     bindOptional(s, 9, f.navigation);
@@ -249,6 +250,7 @@ void SqliteTrialStore::setFiguresFromTruth(TrialId id, const GroundTruthRow& tru
     bindOptional(s, 11, f.pickup);
     bindOptional(s, 12, f.total);
     s.bind(13, truth.missionDuration_s);
+    s.bind(14, replaceRecorded ? 1 : 0);
     s.run();
 }
 
@@ -392,6 +394,7 @@ void SqliteTrialStore::setOperatorTruth(TrialId id, const GroundTruthRow& truth,
             bindOptional(ins, 4, it.lon_deg);
             ins.bind(5, it.collected ? 1 : 0).run();
         }
+        setFiguresFromTruth(id, r, true);
         db_->exec("COMMIT");
     } catch (...) {
         inserts_->truth.reset();

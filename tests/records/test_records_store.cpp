@@ -82,6 +82,7 @@ private slots:
     void readerMidQueryDoesNotBlockTheWriter();
     void commandThenRunsOnceCommitted();
     void regressionStationTrialsGetTheSimulationsFigures();
+    void regressionOperatorTruthIsTheTrialsTableIv();
 };
 
 void TestRecordsStore::migratesTodaysV1File()
@@ -463,6 +464,44 @@ void TestRecordsStore::commandThenRunsOnceCommitted()
     QCOMPARE(calls, 0); // never called from within: the caller's thread does not wait
     QTRY_COMPARE(calls, 1);
     QCOMPARE(seenByThen, std::int64_t(1));
+}
+
+// Found in an audit: the operator's count saved in the review window changed the figures shown
+// there, but the trials table, `trials list` and `trials show` kept "-" (or the recorder's own).
+void TestRecordsStore::regressionOperatorTruthIsTheTrialsTableIv()
+{
+    QTemporaryDir dir;
+    SqliteTrialStore store(dir.filePath("f.db").toStdString());
+    const GroundTruthRow counted{0, "", 5, 3, 5, 5, 3, 0, 0, 0, 0, 0, {}, {}, "counted by hand"};
+    const TableIv expected = tableIvFromTruth(counted);
+    QVERIFY(expected.total.has_value());
+    // An interrupted trial without figures or duration.
+    const TrialId a = store.beginTrial({});
+    TrialEnd interrupted;
+    interrupted.outcome = "interrupted";
+    store.endTrial(a, interrupted);
+    QVERIFY(!store.trial(a)->figures.total);
+    store.setOperatorTruth(a, counted, {});
+    auto row = store.trial(a);
+    QCOMPARE(row->figures.items, 5);
+    QCOMPARE(row->figures.pickedOfDetected, 3);
+    QCOMPARE(*row->figures.total, *expected.total);
+    QVERIFY(!row->duration_s); // the count has no duration: none invented
+    // A trial with the recorder's own figures: the operator's count replaces them.
+    const TrialId b = store.beginTrial({});
+    TrialEnd own;
+    own.outcome = "completed";
+    own.duration_s = 700.0;
+    TableIv f;
+    f.items = 10;
+    f.navigation = f.detection = f.pickup = f.total = 0.5;
+    own.figures = f;
+    store.endTrial(b, own);
+    store.setOperatorTruth(b, counted, {});
+    row = store.trial(b);
+    QCOMPARE(row->figures.items, 5);
+    QCOMPARE(*row->figures.total, *expected.total);
+    QCOMPARE(*row->duration_s, 700.0);
 }
 
 QTEST_GUILESS_MAIN(TestRecordsStore)

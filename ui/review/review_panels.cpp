@@ -93,6 +93,8 @@ ReviewPanels addStandardReviewPanels(ReviewWindow& window, records::TrialStore* 
         p.figures->clear();
         p.compare->clear();
     });
+    // The operator's count is the trial's Table IV from now on: the table shows it at once.
+    QObject::connect(p.figures, &TrialFiguresWidget::groundTruthSaved, &window, [&window] { window.refresh(); });
     for (auto* sender : {static_cast<QObject*>(p.plots), static_cast<QObject*>(p.detections), static_cast<QObject*>(p.figures),
                          static_cast<QObject*>(p.compare)}) {
         QObject::connect(sender, SIGNAL(loadFailed(QString)), &window, SIGNAL(errorOccurred(QString)));

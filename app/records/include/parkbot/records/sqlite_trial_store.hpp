@@ -73,8 +73,10 @@ public:
 private:
     struct Inserts; ///< the prepared statements of the ingest path
     void requireWritable(const char* what);
-    /// Table IV (and duration) from a simulation's end-of-trial truth, unless the trial has figures.
-    void setFiguresFromTruth(TrialId id, const GroundTruthRow& truth);
+    /// Table IV (and duration, when the trial has none) from a truth row: a simulation's
+    /// end-of-trial truth only where the trial has no figures; the operator's count
+    /// (replaceRecorded) over whatever was recorded.
+    void setFiguresFromTruth(TrialId id, const GroundTruthRow& truth, bool replaceRecorded = false);
     void setSynchronousFull(bool full);
     std::int64_t robotId(const std::string& name, int sysid);
 
