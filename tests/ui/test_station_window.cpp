@@ -23,6 +23,7 @@
 #include "parkbot/ui/planning/plan_layers.hpp"
 #include "parkbot/ui/planning/planning_panel.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
+#include "parkbot/ui/models/field_draft.hpp"
 #include "parkbot/ui/units.hpp"
 #include "process_run.hpp"
 #include "test_data.hpp"
@@ -73,6 +74,7 @@ private slots:
     void regressionToolbarEStopActsOnPress();
     void regressionF1StopsTheRobotWhileADialogIsOpen();
     void regressionQuitAsksBeforeLosingFieldEdits();
+    void regressionRedoKeyRedoes();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -349,6 +351,29 @@ void TestStationWindow::regressionQuitAsksBeforeLosingFieldEdits()
     answer = true;
     QVERIFY(s.window()->close());
     QCOMPARE(asked.size(), 2);
+}
+
+// Found in an audit under X11: Ctrl+Shift+Z (shown beside Redo in the menu) did nothing, and Qt
+// logged "Ambiguous shortcut overload": the action held the sequence twice (X11's platform Redo
+// list holds Ctrl+Shift+Z; the offscreen platform's does not, so here this guards the keys).
+void TestStationWindow::regressionRedoKeyRedoes()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    const QList<QKeySequence> keys = s.editor()->redoAction()->shortcuts();
+    for (qsizetype i = 0; i < keys.size(); ++i)
+        QVERIFY2(keys.indexOf(keys[i]) == i, qPrintable(keys[i].toString()));
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+    s.editor()->beginEdit();
+    const std::string before = s.editor()->draft()->name();
+    QVERIFY(s.editor()->renameField(QStringLiteral("Renamed lawn")));
+    s.window()->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(s.window()));
+    QTest::keyClick(s.window()->mapView(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(s.editor()->draft()->name(), before);
+    QTest::keyClick(s.window()->mapView(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(s.editor()->draft()->name(), std::string("Renamed lawn"));
 }
 
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,

@@ -85,7 +85,14 @@ FieldEditorController::FieldEditorController(map::MapView* view, QObject* parent
     undo_ = make(tr("&Undo"), tr("Undo the last change of the field"), "editUndo");
     undo_->setShortcut(QKeySequence::Undo);
     redo_ = make(tr("&Redo"), tr("Redo the change undone last"), "editRedo");
-    redo_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    // Ctrl+Shift+Z first (shown in the menu), then the platform's own, each once: the platform's
+    // list holds Ctrl+Shift+Z too here, and an action with one sequence twice is an ambiguous
+    // shortcut that never fires (the audit's Ctrl+Shift+Z did nothing).
+    QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)};
+    for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::Redo))
+        if (!redoKeys.contains(k))
+            redoKeys << k;
+    redo_->setShortcuts(redoKeys);
     drawBoundary_ = make(tr("Draw &Boundary"), tr("Click the field's corners; double-click or Enter closes it"),
                          "fieldDrawBoundary");
     drawObstacle_ = make(tr("Draw &Obstacle"), tr("Click an obstacle's corners; double-click or Enter closes it"),
