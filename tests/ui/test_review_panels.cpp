@@ -567,6 +567,12 @@ void TestReviewPanels::compareShowsBothTrials()
     QVERIFY2(cell("navigation", CompareTrialsWidget::ColA).contains(QStringLiteral("/")), qPrintable(cell("navigation", CompareTrialsWidget::ColA)));
     // Track length: 599 steps of 1e-6 degrees of latitude (about 0.111 m each).
     QVERIFY(std::abs(cell("length", CompareTrialsWidget::ColA).chopped(2).toDouble() - 66.6) < 0.3);
+    // Regression (audit): the mean speed divided by the recorded span, which a demo at 10x
+    // shortens (2.74 m/s for a robot that never exceeded 0.42); it is over robot time now, and
+    // a trial without a duration has none.
+    QVERIFY2(std::abs(cell("speed", CompareTrialsWidget::ColA).chopped(4).toDouble() - 66.6 / 59.9) < 0.01,
+             qPrintable(cell("speed", CompareTrialsWidget::ColA)));
+    QCOMPARE(cell("speed", CompareTrialsWidget::ColB), QStringLiteral("\u2013")); // B: recorded 30 s, no duration
     QVERIFY(w.legendText().contains(QStringLiteral("arrows")));
     QVERIFY(w.legendText().contains(QStringLiteral("600 points")));
     // The replay's time: each marker at the same time since its trial's start.
@@ -575,6 +581,12 @@ void TestReviewPanels::compareShowsBothTrials()
     const QPointF mb = w.mapView()->frame().toScene(GeoPoint{52.52 + 1e-6 * 100, 13.4001, 0});
     QVERIFY(QLineF(w.markerScenePos(0), ma).length() < 1e-3);
     QVERIFY(QLineF(w.markerScenePos(1), mb).length() < 1e-3);
+    // Regression (audit): opening B for replay made it A and left it B too ("A: trial 2 ... B:
+    // trial 2"); B is dropped instead.
+    w.showTrial(store, b_);
+    QCOMPARE(cell("trial", CompareTrialsWidget::ColA), QString::number(b_));
+    QCOMPARE(cell("trial", CompareTrialsWidget::ColB), QStringLiteral("\u2013"));
+    w.showTrials(store, a_, b_);
     // A trial that is not there: a message, not a crash.
     CompareTrialsWidget other;
     QSignalSpy otherFailed(&other, &CompareTrialsWidget::loadFailed);

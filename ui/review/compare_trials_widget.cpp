@@ -93,7 +93,7 @@ CompareTrialsWidget::CompareTrialsWidget(QWidget* parent)
                             tr("Detections recorded"),
                             tr("Poses recorded"),
                             tr("Track length"),
-                            tr("Mean speed over the span")};
+                            tr("Mean speed (track length / robot time)")};
     table_->setRowCount(static_cast<int>(rowKeys_.size()));
     for (int r = 0; r < table_->rowCount(); ++r) {
         auto* what = new QTableWidgetItem(names[r]);
@@ -174,7 +174,9 @@ void CompareTrialsWidget::clear()
 
 void CompareTrialsWidget::showTrial(const records::TrialStore& store, qint64 trialId)
 {
-    showTrials(store, trialId, ids_[1]);
+    // The trial B was becomes A: comparing a trial with itself says nothing (the audit's
+    // "A: trial 2 ... B: trial 2"), so B is dropped until another is chosen.
+    showTrials(store, trialId, ids_[1] == trialId ? 0 : ids_[1]);
 }
 
 void CompareTrialsWidget::showTrials(const records::TrialStore& store, qint64 trialA, qint64 trialB)
@@ -311,8 +313,14 @@ void CompareTrialsWidget::fillTable(const Loaded& a, const Loaded& b)
     count(QStringLiteral("detections"), double(a.counts.detections), double(b.counts.detections), 0, QString());
     count(QStringLiteral("poses"), double(a.counts.poses), double(b.counts.poses), 0, QString());
     count(QStringLiteral("length"), a.length_m, b.length_m, 1, tr(" m"));
-    const auto speed = [&](int i) { return span[i] && *span[i] > 0 ? l[i]->length_m / *span[i] : 0.0; };
-    count(QStringLiteral("speed"), speed(0), speed(1), 2, tr(" m/s"));
+    // Over robot time (armed to the end), not the recorded span: a demo at 10x recorded 697 s of
+    // driving in 53 s and read 2.74 m/s for a robot that never went above 0.42.
+    std::optional<double> speed[2];
+    for (int i = 0; i < 2; ++i)
+        if (l[i]->trial.duration_s && *l[i]->trial.duration_s > 0)
+            speed[i] = l[i]->length_m / *l[i]->trial.duration_s;
+    const auto speedText = [&](int i) { return speed[i] ? decimal(*speed[i], 2) + tr(" m/s") : kDash; };
+    set(QStringLiteral("speed"), speedText(0), speedText(1), speed[0] && speed[1] ? signedNumber(*speed[1] - *speed[0], 2, tr(" m/s")) : kDash);
 }
 
 void CompareTrialsWidget::setCursorTime(qint64 t_us)
