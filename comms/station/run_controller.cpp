@@ -26,6 +26,7 @@ constexpr double kDigestWait_s = 30.0;
 RunController::RunController(QObject* parent)
     : QObject(parent)
 {
+    clock_.start();
 }
 
 RunController::~RunController() = default;
@@ -38,6 +39,9 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
     disconnect(transmitConnection_);
     disconnect(progressConnection_);
     disconnect(regainConnection_);
+    disconnect(textConnection_);
+    refusals_.clear();
+    reasons_.clear();
     delete preparation_;
     preparation_ = nullptr;
     uploading_ = false;
@@ -64,6 +68,8 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
         if (estopOwed_ && !estopInFlight_)
             sendEStop();
     });
+    textConnection_ = connect(v, &vehicle::VehicleSession::statusText, this,
+                              [this](std::uint8_t, const QString& text) { onRobotText(text); });
     if (estopOwed_) // heard anew (a new session after a restart or a reconnection)
         sendEStop();
     // A command the robot answers IN_PROGRESS (the rake cycle) stays pending with its progress.
@@ -198,6 +204,14 @@ void RunController::send(const QString& key, std::uint16_t command, std::initial
                     sendEStop();
                 return;
             }
+            const RobotReason said = reasons_.value(key);
+            if (o.acked && o.result == vehicle::MavResult::Denied) {
+                refusals_.insert(key, {clock_.elapsed(), o.attempts, ms});
+                if (said.at_ms >= 0 && clock_.elapsed() - said.at_ms <= kReasonWindow_ms) {
+                    report(key, CommandState::Failed, o.attempts, ms, tr("refused by the robot: %1").arg(said.reason));
+                    return; // the robot's text is in the messages already
+                }
+            }
             report(key, CommandState::Failed, o.attempts, ms, why);
             emit message(key == QStringLiteral("estop") ? 2 : 4, tr("%1: %2").arg(key, why));
         }
@@ -264,6 +278,29 @@ void RunController::setEStopOwed(bool owed)
         return;
     estopOwed_ = owed;
     emit estopOwedChanged(owed);
+}
+
+QString RunController::keyOfRobotCommand(const QString& word)
+{
+    if (word == QLatin1String("reset e-stop"))
+        return QStringLiteral("reset-estop");
+    if (word.startsWith(QLatin1String("brush")))
+        return QStringLiteral("brush");
+    return word;
+}
+
+void RunController::onRobotText(const QString& text)
+{
+    const qsizetype at = text.indexOf(QLatin1String(" refused: "));
+    if (at <= 0)
+        return;
+    const QString key = keyOfRobotCommand(text.left(at));
+    const QString reason = text.mid(at + 10);
+    reasons_.insert(key, {clock_.elapsed(), reason});
+    // The answer came first: its outcome line gets the reason now.
+    const Refusal r = refusals_.value(key);
+    if (r.at_ms >= 0 && clock_.elapsed() - r.at_ms <= kReasonWindow_ms)
+        report(key, CommandState::Failed, r.attempts, r.latency_ms, tr("refused by the robot: %1").arg(reason));
 }
 
 void RunController::robotReportedDigest(const QString& digest, int)

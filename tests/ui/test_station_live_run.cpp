@@ -150,6 +150,7 @@ private slots:
     void closingTheStationEndsTheTrial();
     void regressionEStopDuringAnOutageIsDeliveredWhenTheLinkReturns();
     void regressionARestartedRobotIsNotReadyForTheOldUpload();
+    void regressionRefusalsSayTheRobotsReason();
 };
 
 void TestStationLiveRun::thumbnailCaptionHasItsFramesVerdict()
@@ -244,8 +245,9 @@ void TestStationLiveRun::rakeBrushGnssAndTheTrialsCommands()
     QTRY_VERIFY_WITH_TIMEOUT(desk.commands.byKey.value(QStringLiteral("rake")).size() > rakesBefore &&
                                  desk.commands.lastIs(QStringLiteral("rake"), RunController::CommandState::Failed),
                              3000);
-    QVERIFY2(desk.commands.last(QStringLiteral("rake"))->detail.contains(QStringLiteral("denied"), Qt::CaseInsensitive),
-             qPrintable(desk.commands.last(QStringLiteral("rake"))->detail));
+    // The outcome line carries the robot's reason (whichever of its answer and its text came first).
+    QTRY_VERIFY2_WITH_TIMEOUT(desk.commands.last(QStringLiteral("rake"))->detail.contains(QStringLiteral("(pause first)")),
+                              qPrintable(desk.commands.last(QStringLiteral("rake"))->detail), 3000);
     QTRY_VERIFY_WITH_TIMEOUT(desk.robotSaidSomething(QStringLiteral("rake refused: running (pause first)")) ||
                                  desk.robotSaidSomething(QStringLiteral("rake refused: picking (pause first)")),
                              3000);
@@ -423,6 +425,30 @@ void TestStationLiveRun::regressionARestartedRobotIsNotReadyForTheOldUpload()
     QTRY_COMPARE_WITH_TIMEOUT(int(readiness.report().state), int(ReadinessState::Ready), 10000);
     desk.station.connection().disconnectLink();
     robot->stop(1000);
+}
+
+// Found in an audit: Pause during a pickup read "refused by the robot (denied)"; the robot's
+// reason ("pause refused: picking") was only in Messages. The outcome line carries it now.
+void TestStationLiveRun::regressionRefusalsSayTheRobotsReason()
+{
+    Desk desk;
+    QVERIFY(desk.open());
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
+    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
+    OnboardProcess robot(simOptions(5));
+    robot.start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    RunController& run = desk.station.run();
+    run.start(); // not armed
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("start"), RunController::CommandState::Failed), 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(desk.commands.last(QStringLiteral("start"))->detail.contains(QStringLiteral("refused by the robot: idle")),
+                              qPrintable(desk.commands.last(QStringLiteral("start"))->detail), 3000);
+    run.resume(); // not paused
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("resume"), RunController::CommandState::Failed), 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(desk.commands.last(QStringLiteral("resume"))->detail.contains(QStringLiteral("refused by the robot: ")),
+                              qPrintable(desk.commands.last(QStringLiteral("resume"))->detail), 3000);
+    desk.station.connection().disconnectLink();
+    robot.stop(1000);
 }
 
 QTEST_MAIN(TestStationLiveRun)

@@ -25,6 +25,8 @@
 #include "parkbot/field/field.hpp"
 #include "parkbot/planning/coverage_planner.hpp"
 
+#include <QElapsedTimer>
+#include <QHash>
 #include <QJsonObject>
 #include <QObject>
 #include <QPointer>
@@ -124,11 +126,29 @@ private:
     void setUploaded(bool uploaded, bool agree);
     void sendEStop();
     void setEStopOwed(bool owed);
+    /// A robot STATUSTEXT "<command> refused: <reason>": the reason goes on that command's
+    /// outcome line (it was only in Messages, the button said "refused by the robot (denied)").
+    void onRobotText(const QString& text);
+    /// The station's key of a command the robot names ("reset e-stop" -> "reset-estop").
+    static QString keyOfRobotCommand(const QString& word);
 
     link::MavlinkLink* link_ = nullptr;
     QPointer<vehicle::VehicleSession> vehicle_;
     std::unique_ptr<vehicle::CommandSender> estopSender_;
-    QMetaObject::Connection stateConnection_, transmitConnection_, progressConnection_, regainConnection_;
+    QMetaObject::Connection stateConnection_, transmitConnection_, progressConnection_, regainConnection_, textConnection_;
+    struct Refusal {
+        qint64 at_ms = -1;
+        int attempts = 0;
+        double latency_ms = -1;
+    };
+    struct RobotReason {
+        qint64 at_ms = -1;
+        QString reason;
+    };
+    static constexpr qint64 kReasonWindow_ms = 3000; ///< a refusal and its text belong together
+    QElapsedTimer clock_;
+    QHash<QString, Refusal> refusals_;   ///< key -> the robot's last DENIED answer
+    QHash<QString, RobotReason> reasons_; ///< key -> the robot's last "refused:" text
     std::optional<Field> field_;
     planning::PlannerParams params_;
     std::unique_ptr<planning::CoveragePlan> plan_;
