@@ -454,6 +454,10 @@ void StationLive::startDemo(const QString& fieldPath, double speedUp)
         QTextStream(stderr) << "demo: failed: " << why << '\n';
         report(kError, tr("Demo: %1").arg(why));
     });
+    connect(demo_, &comms::station::DemoController::robotExited, this, [this](int code, const QString& why) {
+        QTextStream(stderr) << "demo: " << why << '\n';
+        report(code == 0 ? kWarning : kError, tr("The simulated robot has stopped: %1. Start the demo again to get a robot.").arg(why));
+    });
     connect(demo_, &comms::station::DemoController::running, this, [this] {
         report(kInfo, tr("Demo running at %1x: you are in control (pause, e-stop, manual drive)").arg(demo_->speedUp()));
     });

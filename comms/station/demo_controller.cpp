@@ -46,6 +46,11 @@ DemoController::DemoController(ConnectionManager& connection, RunController& run
 
 DemoController::~DemoController() { stop(); }
 
+qint64 DemoController::robotProcessId() const
+{
+    return robot_ ? robot_->processId() : 0;
+}
+
 void DemoController::fail(const QString& why)
 {
     if (done_)
@@ -96,10 +101,10 @@ void DemoController::start()
         sim.extraArguments << QStringLiteral("--truth-rate") << QString::number(options_.truthRate_Hz);
     robot_ = std::make_unique<OnboardProcess>(sim);
     connect(robot_.get(), &OnboardProcess::stderrLine, this, [this](const QString& l) { emit progress(QStringLiteral("onboard| ") + l); });
-    connect(robot_.get(), &OnboardProcess::exited, this, [this](int, const QString& why) {
-        emit progress(why);
+    connect(robot_.get(), &OnboardProcess::exited, this, [this](int code, const QString& why) {
         if (!done_)
-            fail(why);
+            return fail(why);
+        emit robotExited(code, why);
     });
 
     // The robot appears -> upload -> digests agree -> arm -> start -> the operator's.

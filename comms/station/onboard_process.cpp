@@ -22,7 +22,7 @@ OnboardProcess::OnboardProcess(OnboardSimOptions options, QObject* parent)
         if (e != QProcess::FailedToStart || reported_)
             return;
         reported_ = true;
-        emit exited(-1, QStringLiteral("cannot start %1: %2").arg(commandLine_, process_.errorString()));
+        emit exited(-1, tr("cannot start %1: %2").arg(commandLine_, process_.errorString()));
     });
     connect(&process_, &QProcess::finished, this, [this](int code, QProcess::ExitStatus status) {
         readStderr(true);
@@ -30,9 +30,9 @@ OnboardProcess::OnboardProcess(OnboardSimOptions options, QObject* parent)
             return;
         reported_ = true;
         if (status == QProcess::CrashExit)
-            emit exited(-1, QStringLiteral("parkbot-onboard crashed (%1)").arg(process_.errorString()));
+            emit exited(-1, tr("parkbot-onboard crashed (%1)").arg(process_.errorString()));
         else
-            emit exited(code, QStringLiteral("parkbot-onboard exited with code %1").arg(code));
+            emit exited(code, tr("parkbot-onboard exited with code %1").arg(code));
     });
 }
 

@@ -4,6 +4,7 @@
 #include "station.hpp"
 #include "station_live.hpp"
 
+#include "parkbot/comms/station/demo_controller.hpp"
 #include "parkbot/comms/station/live_station.hpp"
 #include "parkbot/comms/station/readiness.hpp"
 #include "parkbot/comms/station/run_controller.hpp"
@@ -13,6 +14,8 @@
 #include "parkbot/ui/live/status_panel.hpp"
 #include "parkbot/ui/livemap/camera_panel.hpp"
 #include "parkbot/ui/livemap/coverage_layer.hpp"
+#include "parkbot/ui/livemap/message_log_model.hpp"
+#include "parkbot/ui/livemap/messages_panel.hpp"
 #include "parkbot/ui/map/background_factory.hpp"
 #include "parkbot/ui/livemap/robot_layer.hpp"
 
@@ -27,6 +30,8 @@
 #include "parkbot/ui/units.hpp"
 #include "process_run.hpp"
 #include "test_data.hpp"
+
+#include <csignal>
 
 #include <QAction>
 #include <QApplication>
@@ -523,6 +528,18 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QTest::keyClick(s.window()->mapView(), Qt::Key_F1); // the application-wide e-stop
     QVERIFY(ended.wait(15000));
     QCOMPARE(ended.first().at(1).toString(), QStringLiteral("e-stopped"));
+    // Regression (audit): the demo's robot dying was one INFO line among the progress.
+    const qint64 robotPid = live->demo()->robotProcessId();
+    QVERIFY(robotPid > 0);
+    QCOMPARE(::kill(static_cast<pid_t>(robotPid), SIGKILL), 0);
+    const auto saidStopped = [&] {
+        const ui::livemap::MessageLogModel* log = s.messages()->model();
+        for (int r = 0; r < log->rowCount(); ++r)
+            if (log->message(r).text.contains(QStringLiteral("simulated robot has stopped")))
+                return log->message(r).severity <= 3; // an error
+        return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(saidStopped(), 5000);
 
     const auto [row, counts] = onlyTrial(o.databasePath);
     QVERIFY2(row.id > 0, "not exactly one trial recorded");

@@ -45,6 +45,8 @@ public:
     void stop();
     const Field* field() const { return field_.get(); }
     double speedUp() const { return speedUp_; }
+    /// The simulated robot's process id (0 when none runs), e.g. for a test that kills it.
+    qint64 robotProcessId() const;
     OnboardProcess* robotProcess() const { return robot_.get(); }
     /// The field as the demo loaded it (for the map), valid after start().
     QString fieldPath() const { return options_.fieldPath; }
@@ -56,6 +58,9 @@ signals:
     /// The mission was started: the operator is in control from here.
     void running();
     void failed(const QString& reason);
+    /// The simulated robot's process ended after the demo handed over (a crash: code -1): the
+    /// operator has no robot any more (it was an INFO line among the progress).
+    void robotExited(int exitCode, const QString& why);
 
 private:
     void fail(const QString& why);
