@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -61,6 +62,12 @@ int main(int argc, char* argv[])
     }
     if (!parser.isSet(demo) && (parser.isSet(demoField) || parser.isSet(speedUp))) {
         err << "parkbot-station: --field and --speed-up belong to --demo\n";
+        return 2;
+    }
+    // Reviewing a file that is not there is a typing mistake, not a wish for an empty database
+    // (it created one, with -wal and -shm, and showed an empty table).
+    if (parser.isSet(review) && parser.isSet(db) && !QFileInfo::exists(parser.value(db))) {
+        err << "parkbot-station: --review --db " << parser.value(db) << ": no such file (trials recorded by the station or by parkbot trial --db create it)\n";
         return 2;
     }
     parkbot::station::StationOptions options;

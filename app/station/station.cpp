@@ -300,15 +300,22 @@ void Station::saveFieldAs()
         return;
     }
     QString filter;
-    const QString path = QFileDialog::getSaveFileName(window_.get(), tr("Save field"), editor_->filePath(),
-                                                      ui::models::FieldFiles::saveFilter(), &filter);
-    if (path.isEmpty())
+    const QString typed = QFileDialog::getSaveFileName(window_.get(), tr("Save field"), editor_->filePath(),
+                                                       ui::models::FieldFiles::saveFilter(), &filter);
+    if (typed.isEmpty())
         return;
-    const auto format = ui::models::FieldFiles::saveFormatFor(path, filter);
+    const auto format = ui::models::FieldFiles::saveFormatFor(typed, filter);
     if (!format) {
-        report(kError, tr("%1: choose a .geojson, .kml or .json (OpenMower) file name").arg(path));
+        report(kError, tr("%1: choose a .geojson, .kml or .json (OpenMower) file name").arg(typed));
         return;
     }
+    const QString path = ui::models::FieldFiles::withSuffixFor(typed, *format);
+    // The dialog asked about the name typed, not about the one with its suffix.
+    if (path != typed && QFileInfo::exists(path)
+        && QMessageBox::question(window_.get(), tr("Save field"), tr("%1 exists. Replace it?").arg(QFileInfo(path).fileName()),
+                                 QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel)
+               != QMessageBox::Yes)
+        return;
     if (editor_->saveFile(path, *format)) {
         window_->addRecentFile(path);
         report(kInfo, tr("Saved %1").arg(QFileInfo(path).fileName()));

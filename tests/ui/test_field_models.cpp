@@ -277,6 +277,12 @@ void TestFieldModels::writableFormatsRoundTrip()
         }
     }
     QVERIFY(!FieldFiles::saveFormatFor(QStringLiteral("x.gml")));
+    // Regression (audit): "bigfield" typed in the GeoJSON filter was saved without a suffix, and
+    // the Open dialog did not list it.
+    QCOMPARE(FieldFiles::withSuffixFor(QStringLiteral("/d/bigfield"), FieldFormat::GeoJson), QStringLiteral("/d/bigfield.geojson"));
+    QCOMPARE(FieldFiles::withSuffixFor(QStringLiteral("/d/park.v2"), FieldFormat::Kml), QStringLiteral("/d/park.v2.kml"));
+    QCOMPARE(FieldFiles::withSuffixFor(QStringLiteral("/d/f.KML"), FieldFormat::Kml), QStringLiteral("/d/f.KML"));
+    QCOMPARE(FieldFiles::withSuffixFor(QStringLiteral("/d/map.json"), FieldFormat::OpenMower), QStringLiteral("/d/map.json"));
     QVERIFY(FieldFiles::save(dir.filePath(QStringLiteral("x.gml")), FieldFormat::Gml, field).contains(QLatin1String("read only")));
     const QString unwritable = FieldFiles::save(QStringLiteral("/nonexistent/dir/f.geojson"), FieldFormat::GeoJson, field);
     QVERIFY(unwritable.contains(QLatin1String("/nonexistent/dir/f.geojson")));

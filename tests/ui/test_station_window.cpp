@@ -48,6 +48,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QTimer>
 #include <QMessageBox>
 #include <QComboBox>
@@ -496,6 +497,14 @@ void TestStationWindow::stationHelpListsTheOptions()
     const test::ProcessResult bad = test::runProcess(test::binary(QStringLiteral("parkbot-station")), {QStringLiteral("--speed-up"), QStringLiteral("5")});
     QCOMPARE(bad.exitCode, 2);
     QVERIFY(bad.err.contains("--demo"));
+    // Regression (audit): --review on a mistyped --db made a new, empty database and showed it.
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("typo.db"));
+    const test::ProcessResult typo = test::runProcess(test::binary(QStringLiteral("parkbot-station")),
+                                                      {QStringLiteral("--review"), QStringLiteral("--db"), missing});
+    QCOMPARE(typo.exitCode, 2);
+    QVERIFY2(typo.err.contains("no such file"), typo.err.constData());
+    QVERIFY(!QFileInfo::exists(missing));
 }
 
 // parkbot-station --demo as wired: the real parkbot-onboard --sim child, its poses move the robot

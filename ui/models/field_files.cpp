@@ -76,6 +76,19 @@ std::optional<FieldFormat> FieldFiles::saveFormatFor(const QString& path, const 
     return std::nullopt;
 }
 
+QString FieldFiles::withSuffixFor(const QString& path, FieldFormat format)
+{
+    if (isFieldFileName(path))
+        return path;
+    switch (format) {
+    case FieldFormat::GeoJson: return path + QStringLiteral(".geojson");
+    case FieldFormat::Kml: return path + QStringLiteral(".kml");
+    case FieldFormat::OpenMower: return path + QStringLiteral(".json");
+    case FieldFormat::Gml: return path + QStringLiteral(".gml");
+    }
+    return path;
+}
+
 bool FieldFiles::isFieldFileName(const QString& path)
 {
     return openSuffixes().contains(QFileInfo(path).suffix().toLower());

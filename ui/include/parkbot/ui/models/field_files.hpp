@@ -40,6 +40,9 @@ public:
     /// The format a save filter (from saveFilter()) or, when empty, a file name asks for;
     /// nullopt for GML (read only) and unknown suffixes.
     static std::optional<FieldFormat> saveFormatFor(const QString& path, const QString& selectedFilter = {});
+    /// path with the format's suffix added when it has no field suffix ("bigfield" ->
+    /// "bigfield.geojson"): a file saved without one was not listed by the Open dialog.
+    static QString withSuffixFor(const QString& path, FieldFormat format);
 
     /// Reads a field file. Local metres without a datum (e.g. f2c-test_ring.json) are put
     /// around fallbackOrigin, with a note saying so.
