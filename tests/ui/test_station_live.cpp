@@ -79,10 +79,45 @@ private slots:
     void readinessReasons();
     void regressionStatusPanelDashesCrossTrackNotYetSent();
     void regressionBandwidthOverTheBudgetSaysSo();
+    void regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
 };
+
+// Found in an audit: through a 100 s outage the panel kept a green "RTK FIXED 16 sats", "running
+// (armed)" and "0.0 % lost", all presented as current; before any robot it said "0.0 % lost".
+void TestStationLive::regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost()
+{
+    ui::live::StatusPanel panel;
+    RobotSnapshot s;
+    panel.setSnapshot(s);
+    QCOMPARE(panel.valueText(QStringLiteral("link")), QStringLiteral("\u2014"));
+    s.sysid = 1;
+    s.linkAlive = true;
+    s.fixType = 6;
+    s.satellites = 16;
+    s.missionState = int(MS::Running);
+    s.armed = true;
+    s.lastHeard_s = 0.2;
+    panel.setSnapshot(s);
+    QVERIFY(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("RTK FIXED")));
+    QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed)"));
+    QVERIFY(panel.valueText(QStringLiteral("link")).contains(QStringLiteral("lost")));
+    s.linkAlive = false;
+    s.lastHeard_s = 42.3;
+    panel.setSnapshot(s);
+    QVERIFY2(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("LAST KNOWN (42 s ago): RTK FIXED")),
+             qPrintable(panel.valueText(QStringLiteral("fix"))));
+    QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed) (last known, 42 s ago)"));
+    QCOMPARE(panel.valueText(QStringLiteral("link")), QStringLiteral("NOTHING HEARD for 42 s"));
+    // Heard again: current values, current words.
+    s.linkAlive = true;
+    s.lastHeard_s = 0.1;
+    panel.setSnapshot(s);
+    QVERIFY(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("RTK FIXED")));
+    QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed)"));
+}
 
 // Regression: with no robot (or none that had sent NAV_CONTROLLER_OUTPUT) the status panel read
 // "Cross-track 0.0 cm", a figure nobody had measured, beside dashes for everything else.

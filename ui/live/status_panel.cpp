@@ -122,9 +122,15 @@ QString StatusPanel::valueText(const QString& field) const
 
 void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
 {
+    // A robot not heard for a while: every value below is its last word, and says so (the
+    // audit saw a green RTK FIXED and "running" on screen through a 100 s outage).
+    const bool lost = s.sysid > 0 && !s.linkAlive;
+    const QString heardAgo = tr("%1 s ago").arg(decimal(std::max(0.0, s.lastHeard_s), 0));
     // Fix: colour AND words
     QColor bg = QColor(200, 0, 0), fg = Qt::white;
-    if (s.fixType == 6)
+    if (lost)
+        bg = QColor(90, 90, 90);
+    else if (s.fixType == 6)
         bg = QColor(0, 130, 0);
     else if (s.fixType == 5)
         bg = QColor(255, 140, 0), fg = Qt::black;
@@ -136,12 +142,19 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     fix_->setPalette(pal);
     satellitesText_ = s.satellites < 0 ? tr("sats n/a") : tr("%n sats", nullptr, s.satellites);
     correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(decimal(s.correctionAge_s, 1));
-    setSteadyText(fix_, tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
+    setSteadyText(fix_, lost ? tr("LAST KNOWN (%1): %2\n%3 \u00B7 %4").arg(heardAgo, fixName(s.fixType), satellitesText_, correctionText_)
+                             : tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
+    for (QLabel* v : std::as_const(values_)) {
+        if (v == fix_)
+            continue;
+        QPalette vp = v->palette();
+        vp.setColor(QPalette::WindowText, lost ? QColor(110, 110, 110) : palette().color(QPalette::WindowText));
+        v->setPalette(vp);
+    }
 
     const auto set = [this](const char* key, const QString& text) { setSteadyText(values_.value(QLatin1String(key)), text); };
-    set("mode", s.missionState < 0 ? QStringLiteral("\u2014")
-                                   : missionStateText(s.missionState) +
-                                         (s.armed ? tr(" (armed)") : QString()));
+    const QString mode = s.missionState < 0 ? QStringLiteral("\u2014") : missionStateText(s.missionState) + (s.armed ? tr(" (armed)") : QString());
+    set("mode", lost && s.missionState >= 0 ? tr("%1 (last known, %2)").arg(mode, heardAgo) : mode);
     set("hacc", orDash(s.hAcc_m >= 0, s.hAcc_m < 1 ? tr("%1 cm").arg(decimal(s.hAcc_m * 100, 1)) : tr("%1 m").arg(decimal(s.hAcc_m, 2))));
     set("battery", orDash(s.battery_pct >= 0, tr("%1 % (%2 V)").arg(decimal(s.battery_pct, 0)).arg(decimal(s.battery_V, 1))));
     // A robot that stopped sending positions (its simulation ended, a stream switched off) keeps
@@ -154,10 +167,15 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     set("progress", s.missionTotal <= 0 ? QStringLiteral("\u2014")
                     : done ? tr("100 % (all %1 legs)").arg(s.missionTotal)
                            : tr("%1 % (leg %2 of %3)").arg(decimal(s.progress() * 100, 0)).arg(s.missionSeq).arg(s.missionTotal));
-    set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")
-                    .arg(tr("%1 %").arg(s.loss * 100, 0, 'f', 1))
-                    .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))
-                    .arg(s.roundTrip_ms < 0 ? tr("n/a") : tr("%1 ms").arg(s.roundTrip_ms, 0, 'f', 0)));
+    if (s.sysid <= 0)
+        set("link", QStringLiteral("\u2014")); // no robot yet: no loss to speak of
+    else if (lost)
+        set("link", tr("NOTHING HEARD for %1 s").arg(decimal(std::max(0.0, s.lastHeard_s), 0)));
+    else
+        set("link", tr("%1 lost \u00B7 RSSI %2 \u00B7 RTT %3")
+                        .arg(tr("%1 %").arg(decimal(s.loss * 100, 1)))
+                        .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))
+                        .arg(s.roundTrip_ms < 0 ? tr("n/a") : tr("%1 ms").arg(decimal(s.roundTrip_ms, 0))));
     const double total = s.in_Bps + s.out_Bps;
     set("bandwidth", tr("in %1 + out %2 = %3 of %4 KB/s")
                          .arg(decimal(s.in_Bps / 1000, 2))
