@@ -80,10 +80,26 @@ private slots:
     void regressionStatusPanelDashesCrossTrackNotYetSent();
     void regressionBandwidthOverTheBudgetSaysSo();
     void regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost();
+    void regressionAbortIsAHold();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
 };
+
+// Found in an audit: Abort was a plain click; one stray click ended a trial.
+void TestStationLive::regressionAbortIsAHold()
+{
+    ui::live::CommandPanel panel;
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QSignalSpy aborted(&panel, &ui::live::CommandPanel::abortRequested);
+    QPushButton* abort = panel.button(QStringLiteral("abort"));
+    QVERIFY(abort);
+    QTest::mouseClick(abort, Qt::LeftButton);
+    QCOMPARE(aborted.count(), 0);
+    holdButton(abort, 1200);
+    QCOMPARE(aborted.count(), 1);
+}
 
 // Found in an audit: through a 100 s outage the panel kept a green "RTK FIXED 16 sats", "running
 // (armed)" and "0.0 % lost", all presented as current; before any robot it said "0.0 % lost".

@@ -69,7 +69,8 @@ CommandPanel::CommandPanel(QWidget* parent)
     addCommand(QStringLiteral("start"), hold(tr("Start (hold)")), tr("Start the mission: press and hold 1 s"), 2, 0);
     addCommand(QStringLiteral("pause"), new QPushButton(tr("Pause"), this), tr("Stop where it is; resume later"), 3, 0);
     addCommand(QStringLiteral("resume"), hold(tr("Resume (hold)")), tr("Continue the mission: press and hold 1 s"), 4, 0);
-    addCommand(QStringLiteral("abort"), new QPushButton(tr("Abort"), this), tr("End the mission; the robot stops and disarms"), 5, 0);
+    // A hold, as every command that ends or restarts a mission: one stray click ended a trial.
+    addCommand(QStringLiteral("abort"), hold(tr("Abort (hold)")), tr("End the mission; the robot stops and disarms: press and hold 1 s"), 5, 0);
     addCommand(QStringLiteral("reset-estop"), hold(tr("Clear e-stop (hold)")),
                tr("Release a latched e-stop (the robot goes to idle): press and hold 1 s"), 6, 0);
     addCommand(QStringLiteral("rake"), hold(tr("Rake cycle (hold)")), tr("Run one pickup cycle: press and hold 1 s"), 7, 0);
