@@ -211,11 +211,10 @@ void StationLive::buildPanels()
     });
     drive_ = new ui::live::ManualDriveController(window_.mapView(), this);
 
-    auto* coverageLabel = new QLabel(&window_);
-    coverageLabel->setObjectName(QStringLiteral("coverageLabel"));
-    window_.statusBar()->addPermanentWidget(coverageLabel);
-    connect(coverage_, &ui::livemap::CoverageLayer::coverageChanged, coverageLabel,
-            [coverageLabel](double f, double rem, double eta) { coverageLabel->setText(ui::livemap::coverageProgressText(f, rem, eta)); });
+    coverageLabel_ = new QLabel(&window_);
+    coverageLabel_->setObjectName(QStringLiteral("coverageLabel"));
+    window_.statusBar()->addPermanentWidget(coverageLabel_);
+    connect(coverage_, &ui::livemap::CoverageLayer::coverageChanged, this, &StationLive::showCoverage);
     signingIndicator_ = new ui::security::SigningStatusIndicator;
     window_.statusBar()->addPermanentWidget(signingIndicator_);
 
@@ -397,12 +396,23 @@ void StationLive::onMonitor(comms::station::RobotMonitor* m)
                     [lr](int, const QByteArray& jpeg, int, int) { lr->onThumbnail(jpeg); });
 }
 
+void StationLive::showCoverage()
+{
+    // A finished mission has nothing left to estimate: "ETA 1 s" stayed under DONE.
+    const bool done = missionState_ == int(mission::MissionState::Done);
+    coverageLabel_->setText(ui::livemap::coverageProgressText(coverage_->fraction(), coverage_->remaining_m2(),
+                                                              done ? ui::livemap::kMissionDoneEta : coverage_->eta_s()));
+}
+
 void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
 {
     commands_->setMissionState(s.missionState);
     const bool holding = s.missionState == int(mission::MissionState::Holding);
     robot_->setHold(holding, holding ? (s.holdReason.isEmpty() ? tr("holding") : s.holdReason) : QString());
+    const bool changed = missionState_ != s.missionState;
     missionState_ = s.missionState;
+    if (changed)
+        showCoverage();
     if (s.hasPose && s.fixType >= 2)
         rtk_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0);
 }

@@ -55,6 +55,8 @@ class SigningStatusIndicator;
 }
 } // namespace parkbot::ui
 
+class QLabel;
+
 namespace parkbot::station {
 
 class StationLive : public QObject {
@@ -114,6 +116,8 @@ private:
     ui::livemap::CoverageLayer* coverage_ = nullptr;
     ui::livemap::DetectionLayer* detections_ = nullptr;
     ui::security::SigningStatusIndicator* signingIndicator_ = nullptr;
+    QLabel* coverageLabel_ = nullptr; ///< status bar: covered %, area left, ETA (or "mission done")
+    void showCoverage();
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;

@@ -374,6 +374,9 @@ void TestLiveLayers::regressionEtaHoldsThroughPickupsAndPauses()
     QVERIFY2(afterPickup < 1.25 * steady, qPrintable(QStringLiteral("%1 against %2").arg(afterPickup).arg(steady)));
     QVERIFY2(std::abs(afterPickup - 120.0 * (t - 1.0) / 120.0) < 5.0, qPrintable(QString::number(afterPickup)));
 
+    // Found in an audit: "ETA 1 s" stayed under a mission that was done.
+    QVERIFY(coverageProgressText(0.998, 0.1, kMissionDoneEta).endsWith(QStringLiteral("mission done")));
+    QVERIFY(!coverageProgressText(0.998, 0.1, kMissionDoneEta).contains(QStringLiteral("ETA")));
     // A 5-minute pause (the station breaks the sweep): the rate after it is the rate before it.
     coverage->breakSweep();
     t += 300.0;

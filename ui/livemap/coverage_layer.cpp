@@ -62,7 +62,9 @@ bool insideRing(const std::vector<Point2>& ring, Point2 p)
 QString coverageProgressText(double fraction, double remaining_m2, double eta_s)
 {
     QString eta;
-    if (!(eta_s >= 0)) {
+    if (eta_s == kMissionDoneEta) {
+        eta = CoverageLayer::tr("mission done");
+    } else if (!(eta_s >= 0)) {
         eta = CoverageLayer::tr("ETA unknown");
     } else {
         const long long s = std::llround(eta_s);

@@ -34,8 +34,10 @@
 
 namespace parkbot::ui::livemap {
 
+/// eta_s for coverageProgressText when the mission has ended: "mission done", no estimate.
+inline constexpr double kMissionDoneEta = -2.0;
 /// One line for a status bar or panel: "Covered 42.3 % - 12.4 m² left - ETA 3 min 20 s"
-/// ("ETA unknown" while eta_s < 0). Translated.
+/// ("ETA unknown" while eta_s < 0, "mission done" for kMissionDoneEta). Translated.
 QString coverageProgressText(double fraction, double remaining_m2, double eta_s);
 
 class CoverageLayer : public map::MapLayer {
