@@ -234,10 +234,6 @@
         <translation>warte auf den Heartbeat eines Roboters</translation>
     </message>
     <message>
-        <source>no heartbeat from robot %1 for 3 s</source>
-        <translation>kein Heartbeat von Roboter %1 seit 3 s</translation>
-    </message>
-    <message>
         <source>picking up</source>
         <translation>sammelt auf</translation>
     </message>
@@ -288,6 +284,18 @@
     <message>
         <source>hold Clear e-stop to continue</source>
         <translation>zum Fortfahren „Not-Halt aufheben“ gedrückt halten</translation>
+    </message>
+    <message>
+        <source>E-stop not delivered</source>
+        <translation>Not-Halt nicht zugestellt</translation>
+    </message>
+    <message>
+        <source>sent again until the robot answers</source>
+        <translation>wird erneut gesendet, bis der Roboter antwortet</translation>
+    </message>
+    <message>
+        <source>no heartbeat from robot %1 for %2 s</source>
+        <translation>kein Heartbeat von Roboter %1 seit %2 s</translation>
     </message>
 </context>
 <context>
@@ -395,6 +403,21 @@
     </message>
 </context>
 <context>
+    <name>parkbot::comms::station::OnboardProcess</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation>%1 kann nicht gestartet werden: %2</translation>
+    </message>
+    <message>
+        <source>parkbot-onboard crashed (%1)</source>
+        <translation>parkbot-onboard ist abgestürzt (%1)</translation>
+    </message>
+    <message>
+        <source>parkbot-onboard exited with code %1</source>
+        <translation>parkbot-onboard wurde mit Code %1 beendet</translation>
+    </message>
+</context>
+<context>
     <name>parkbot::comms::station::RunController</name>
     <message>
         <source>sent</source>
@@ -475,6 +498,26 @@
     <message>
         <source>brush off</source>
         <translation>Bürste aus</translation>
+    </message>
+    <message>
+        <source>NOT DELIVERED (%1): sent again as soon as the robot is heard</source>
+        <translation>NICHT ZUGESTELLT (%1): wird erneut gesendet, sobald der Roboter zu hören ist</translation>
+    </message>
+    <message>
+        <source>E-stop NOT delivered: %1. The station sends it again as soon as the robot is heard.</source>
+        <translation>Not-Halt NICHT zugestellt: %1. Die Station sendet ihn erneut, sobald der Roboter zu hören ist.</translation>
+    </message>
+    <message>
+        <source>refused by the robot: %1</source>
+        <translation>vom Roboter abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>the robot now reports plan %1, not the uploaded %2 (it restarted, or another station uploaded): upload the field again</source>
+        <translation>der Roboter meldet jetzt Plan %1, nicht den hochgeladenen %2 (er wurde neu gestartet, oder eine andere Station hat hochgeladen): das Feld erneut hochladen</translation>
+    </message>
+    <message>
+        <source>Plan no longer on the robot: %1</source>
+        <translation>Plan nicht mehr auf dem Roboter: %1</translation>
     </message>
 </context>
 <context>
@@ -657,6 +700,22 @@
         <source>Every panel back, docked where it was at the first start</source>
         <translation>Alle Bereiche wieder da, angedockt wie beim ersten Start</translation>
     </message>
+    <message>
+        <source>A run is under way. Closing the station tells the robot to abort it and ends the trial. Close anyway?</source>
+        <translation>Ein Lauf ist im Gange. Das Schließen der Station lässt den Roboter ihn abbrechen und beendet den Versuch. Trotzdem schließen?</translation>
+    </message>
+    <message>
+        <source>Run under way</source>
+        <translation>Lauf im Gange</translation>
+    </message>
+    <message>
+        <source>Quit and throw away the unsaved changes of the field?</source>
+        <translation>Beenden und die ungespeicherten Änderungen des Feldes verwerfen?</translation>
+    </message>
+    <message>
+        <source>%1 exists. Replace it?</source>
+        <translation>%1 existiert. Ersetzen?</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>
@@ -791,6 +850,10 @@
     <message>
         <source>The robot&apos;s rule &quot;%1&quot; cannot be shown: %2</source>
         <translation>Die Regel des Roboters „%1“ kann nicht angezeigt werden: %2</translation>
+    </message>
+    <message>
+        <source>The simulated robot has stopped: %1. Start the demo again to get a robot.</source>
+        <translation>Der simulierte Roboter ist gestoppt: %1. Die Demo erneut starten, um einen Roboter zu bekommen.</translation>
     </message>
 </context>
 <context>
@@ -1137,14 +1200,6 @@ Verworfen: %3 · %4</translation>
         <translation>Die Mission fortsetzen: 1 s gedrückt halten</translation>
     </message>
     <message>
-        <source>Abort</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
-        <source>End the mission; the robot stops and disarms</source>
-        <translation>Die Mission beenden; der Roboter hält an und wird entschärft</translation>
-    </message>
-    <message>
         <source>Clear e-stop (hold)</source>
         <translation>Not-Halt aufheben (halten)</translation>
     </message>
@@ -1191,6 +1246,14 @@ Verworfen: %3 · %4</translation>
     <message>
         <source>✖ failed: %1</source>
         <translation>✖ fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Abort (hold)</source>
+        <translation>Abbrechen (halten)</translation>
+    </message>
+    <message>
+        <source>End the mission; the robot stops and disarms: press and hold 1 s</source>
+        <translation>Die Mission beenden; der Roboter hält an und wird entschärft: 1 s gedrückt halten</translation>
     </message>
 </context>
 <context>
@@ -1513,6 +1576,24 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <source>100 % (all %1 legs)</source>
         <translation>100 % (alle %1 Abschnitte)</translation>
     </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>vor %1 s</translation>
+    </message>
+    <message>
+        <source>LAST KNOWN (%1): %2
+%3 · %4</source>
+        <translation>ZULETZT BEKANNT (%1): %2
+%3 · %4</translation>
+    </message>
+    <message>
+        <source>%1 (last known, %2)</source>
+        <translation>%1 (zuletzt bekannt, %2)</translation>
+    </message>
+    <message>
+        <source>NOTHING HEARD for %1 s</source>
+        <translation>NICHTS EMPFANGEN seit %1 s</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>
@@ -1645,6 +1726,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Covered cells</source>
         <translation>Abgedeckte Zellen</translation>
+    </message>
+    <message>
+        <source>mission done</source>
+        <translation>Mission fertig</translation>
     </message>
 </context>
 <context>
@@ -2585,10 +2670,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>Spurlänge</translation>
     </message>
     <message>
-        <source>Mean speed over the span</source>
-        <translation>Mittlere Geschwindigkeit über die Zeitspanne</translation>
-    </message>
-    <message>
         <source>Both tracks; click near track A to move the replay there</source>
         <translation>Beide Spuren; nahe Spur A klicken, um die Wiedergabe dorthin zu setzen</translation>
     </message>
@@ -2651,6 +2732,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source> m/s</source>
         <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Mean speed (track length / robot time)</source>
+        <translation>Mittlere Geschwindigkeit (Spurlänge / Roboterzeit)</translation>
     </message>
 </context>
 <context>

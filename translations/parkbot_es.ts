@@ -234,10 +234,6 @@
         <translation>esperando el latido (heartbeat) de un robot</translation>
     </message>
     <message>
-        <source>no heartbeat from robot %1 for 3 s</source>
-        <translation>sin latido del robot %1 durante 3 s</translation>
-    </message>
-    <message>
         <source>picking up</source>
         <translation>recogiendo</translation>
     </message>
@@ -288,6 +284,18 @@
     <message>
         <source>hold Clear e-stop to continue</source>
         <translation>mantenga «Desactivar parada de emergencia» para continuar</translation>
+    </message>
+    <message>
+        <source>E-stop not delivered</source>
+        <translation>Parada de emergencia no entregada</translation>
+    </message>
+    <message>
+        <source>sent again until the robot answers</source>
+        <translation>se reenvía hasta que el robot responda</translation>
+    </message>
+    <message>
+        <source>no heartbeat from robot %1 for %2 s</source>
+        <translation>sin heartbeat del robot %1 desde hace %2 s</translation>
     </message>
 </context>
 <context>
@@ -395,6 +403,21 @@
     </message>
 </context>
 <context>
+    <name>parkbot::comms::station::OnboardProcess</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation>no se puede iniciar %1: %2</translation>
+    </message>
+    <message>
+        <source>parkbot-onboard crashed (%1)</source>
+        <translation>parkbot-onboard se bloqueó (%1)</translation>
+    </message>
+    <message>
+        <source>parkbot-onboard exited with code %1</source>
+        <translation>parkbot-onboard terminó con el código %1</translation>
+    </message>
+</context>
+<context>
     <name>parkbot::comms::station::RunController</name>
     <message>
         <source>sent</source>
@@ -475,6 +498,26 @@
     <message>
         <source>brush off</source>
         <translation>cepillo apagado</translation>
+    </message>
+    <message>
+        <source>NOT DELIVERED (%1): sent again as soon as the robot is heard</source>
+        <translation>NO ENTREGADA (%1): se reenvía en cuanto se oiga al robot</translation>
+    </message>
+    <message>
+        <source>E-stop NOT delivered: %1. The station sends it again as soon as the robot is heard.</source>
+        <translation>Parada de emergencia NO entregada: %1. La estación la reenvía en cuanto se oiga al robot.</translation>
+    </message>
+    <message>
+        <source>refused by the robot: %1</source>
+        <translation>rechazado por el robot: %1</translation>
+    </message>
+    <message>
+        <source>the robot now reports plan %1, not the uploaded %2 (it restarted, or another station uploaded): upload the field again</source>
+        <translation>el robot informa ahora del plan %1, no del %2 subido (se reinició u otra estación subió uno): suba el campo de nuevo</translation>
+    </message>
+    <message>
+        <source>Plan no longer on the robot: %1</source>
+        <translation>El plan ya no está en el robot: %1</translation>
     </message>
 </context>
 <context>
@@ -657,6 +700,22 @@
         <source>Every panel back, docked where it was at the first start</source>
         <translation>Todos los paneles de vuelta, acoplados como en el primer inicio</translation>
     </message>
+    <message>
+        <source>A run is under way. Closing the station tells the robot to abort it and ends the trial. Close anyway?</source>
+        <translation>Hay una ejecución en curso. Cerrar la estación ordena al robot abortarla y termina el ensayo. ¿Cerrar de todos modos?</translation>
+    </message>
+    <message>
+        <source>Run under way</source>
+        <translation>Ejecución en curso</translation>
+    </message>
+    <message>
+        <source>Quit and throw away the unsaved changes of the field?</source>
+        <translation>¿Salir y descartar los cambios no guardados del campo?</translation>
+    </message>
+    <message>
+        <source>%1 exists. Replace it?</source>
+        <translation>%1 ya existe. ¿Reemplazarlo?</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>
@@ -791,6 +850,10 @@
     <message>
         <source>The robot&apos;s rule &quot;%1&quot; cannot be shown: %2</source>
         <translation>La regla del robot «%1» no se puede mostrar: %2</translation>
+    </message>
+    <message>
+        <source>The simulated robot has stopped: %1. Start the demo again to get a robot.</source>
+        <translation>El robot simulado se ha detenido: %1. Inicie la demo de nuevo para tener un robot.</translation>
     </message>
 </context>
 <context>
@@ -1137,14 +1200,6 @@ Descartados: %3 · %4</translation>
         <translation>Continuar la misión: mantenga pulsado 1 s</translation>
     </message>
     <message>
-        <source>Abort</source>
-        <translation>Abortar</translation>
-    </message>
-    <message>
-        <source>End the mission; the robot stops and disarms</source>
-        <translation>Terminar la misión; el robot se detiene y se desarma</translation>
-    </message>
-    <message>
         <source>Clear e-stop (hold)</source>
         <translation>Desactivar parada de emergencia (mantener)</translation>
     </message>
@@ -1191,6 +1246,14 @@ Descartados: %3 · %4</translation>
     <message>
         <source>✖ failed: %1</source>
         <translation>✖ falló: %1</translation>
+    </message>
+    <message>
+        <source>Abort (hold)</source>
+        <translation>Abortar (mantener)</translation>
+    </message>
+    <message>
+        <source>End the mission; the robot stops and disarms: press and hold 1 s</source>
+        <translation>Terminar la misión; el robot se detiene y se desarma: mantenga pulsado 1 s</translation>
     </message>
 </context>
 <context>
@@ -1513,6 +1576,24 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <source>100 % (all %1 legs)</source>
         <translation>100 % (los %1 tramos)</translation>
     </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>hace %1 s</translation>
+    </message>
+    <message>
+        <source>LAST KNOWN (%1): %2
+%3 · %4</source>
+        <translation>ÚLTIMO CONOCIDO (%1): %2
+%3 · %4</translation>
+    </message>
+    <message>
+        <source>%1 (last known, %2)</source>
+        <translation>%1 (último conocido, %2)</translation>
+    </message>
+    <message>
+        <source>NOTHING HEARD for %1 s</source>
+        <translation>NADA RECIBIDO desde hace %1 s</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::livemap::CameraPanel</name>
@@ -1645,6 +1726,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Covered cells</source>
         <translation>Celdas cubiertas</translation>
+    </message>
+    <message>
+        <source>mission done</source>
+        <translation>misión terminada</translation>
     </message>
 </context>
 <context>
@@ -2585,10 +2670,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>Longitud del recorrido</translation>
     </message>
     <message>
-        <source>Mean speed over the span</source>
-        <translation>Velocidad media en el intervalo</translation>
-    </message>
-    <message>
         <source>Both tracks; click near track A to move the replay there</source>
         <translation>Ambos recorridos; haga clic cerca del recorrido A para llevar la reproducción allí</translation>
     </message>
@@ -2651,6 +2732,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source> m/s</source>
         <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Mean speed (track length / robot time)</source>
+        <translation>Velocidad media (longitud de la traza / tiempo del robot)</translation>
     </message>
 </context>
 <context>
