@@ -262,6 +262,10 @@ QRectF FieldLayer::setHighlight(std::optional<models::DraftProblem> problem)
 void FieldLayer::setEditing(bool editing)
 {
     editing_ = editing;
+    // While editing the rings change at every drag, so the device cache buys nothing; and for a
+    // field larger than the view Qt caches only the exposed part, which the audit saw drawn
+    // ~20 px away from the rings' own handles after draws and drags until a zoom repainted it.
+    setCacheMode(editing ? QGraphicsItem::NoCache : QGraphicsItem::DeviceCoordinateCache);
     update();
 }
 
