@@ -2540,6 +2540,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <source>GeoJSON (*.geojson *.json)</source>
         <translation>GeoJSON (*.geojson *.json)</translation>
     </message>
+    <message>
+        <source>Planning cancelled. The plan shown is the previous one and stale: press Plan to plan again.</source>
+        <translation>Planung abgebrochen. Der gezeigte Plan ist der vorige und veraltet: Planen drücken, um neu zu planen.</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::planning::WarningsLayer</name>

@@ -2540,6 +2540,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <source>GeoJSON (*.geojson *.json)</source>
         <translation>GeoJSON (*.geojson *.json)</translation>
     </message>
+    <message>
+        <source>Planning cancelled. The plan shown is the previous one and stale: press Plan to plan again.</source>
+        <translation>Planificación cancelada. El plan mostrado es el anterior y está obsoleto: pulse Planificar para volver a planificar.</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::planning::WarningsLayer</name>

@@ -207,6 +207,10 @@ void Station::fieldValidityChanged()
         planning_->discardPlan();
     }
     if (std::optional<Field> f = editor_->validField()) {
+        // A drawn or edited field is planned as its saved file will read back, so saving it
+        // does not change the plan (nor make it differ from `parkbot plan` on the file).
+        if (editor_->isDirty() || editor_->filePath().isEmpty())
+            f = ui::models::FieldFiles::asSavedGeoJson(*f);
         live_->setField(f);
         planning_->setField(std::move(f));
         if (planOnValid_ && planning_->canPlan()) {

@@ -176,6 +176,9 @@ void TestPlanningPanel::noFieldDisablesPlan()
     QVERIFY(d.child<QLabel>("statusLabel")->text().contains(QLatin1String("crosses itself at vertex 3")));
     d.open(loadShared(QStringLiteral("paper-trial-field.geojson")));
     QVERIFY(plan->isEnabled());
+    // Regression (audit): "Cannot plan: ... No boundary yet" stayed once the field was valid.
+    QVERIFY2(!d.child<QLabel>("statusLabel")->text().contains(QLatin1String("Cannot plan")),
+             qPrintable(d.child<QLabel>("statusLabel")->text()));
     // A grid far over the cell limit: refused before planning, with the reason.
     d.child<QDoubleSpinBox>("cellSpin")->setValue(0.06);
     d.panel.setField(loadShared(QStringLiteral("f2c-test1.xml")));
@@ -199,6 +202,7 @@ void TestPlanningPanel::parameterChangeMakesStale()
     QCOMPARE(stale.count(), 1);
     QVERIFY(d.panel.pathLayer()->isStale());
     QVERIFY(d.child<QLabel>("statusLabel")->text().contains(QLatin1String("Stale")));
+    QCOMPARE(d.child<QProgressBar>("progressBar")->value(), 0); // a full bar beside a stale plan read "planned"
     // Planning again clears it; a new field makes it stale again.
     QVERIFY(d.planByClick());
     QVERIFY(!d.panel.isStale());
@@ -234,6 +238,18 @@ void TestPlanningPanel::cancelLargeField()
     QVERIFY(!d.panel.plan());
     QVERIFY(d.child<QPushButton>("planButton")->isEnabled());
     QVERIFY(d.child<QLabel>("statusLabel")->text().contains(QLatin1String("cancelled")));
+
+    // Regression (audit): cancelled over an older plan, its figures stayed without a word that
+    // they no longer fit.
+    d.open(loadShared(QStringLiteral("paper-trial-field.geojson")));
+    QVERIFY(d.planByClick());
+    d.panel.setField(parkbot::test::randomField(spec));
+    QTest::mouseClick(d.child<QPushButton>("planButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(d.child<QProgressBar>("progressBar")->value() > 0, 30000);
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(cancelled.wait(20000));
+    QVERIFY(d.panel.plan()); // the paper field's, kept
+    QVERIFY2(d.child<QLabel>("statusLabel")->text().contains(QLatin1String("stale")), qPrintable(d.child<QLabel>("statusLabel")->text()));
 }
 
 void TestPlanningPanel::qgcPlanFromPanelAndCli()

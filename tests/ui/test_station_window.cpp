@@ -81,6 +81,7 @@ private slots:
     void regressionF1StopsTheRobotWhileADialogIsOpen();
     void regressionQuitAsksBeforeLosingFieldEdits();
     void regressionRedoKeyRedoes();
+    void regressionADrawnFieldPlansAsItsSavedFile();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -380,6 +381,32 @@ void TestStationWindow::regressionRedoKeyRedoes()
     QCOMPARE(s.editor()->draft()->name(), before);
     QTest::keyClick(s.window()->mapView(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(s.editor()->draft()->name(), std::string("Renamed lawn"));
+}
+
+// Found in an audit: a field drawn in the station planned to one digest (328 434 cells, digest
+// 94ffd1f8...) and, once saved and reopened, to another (328 291, aac72620...), the one `parkbot
+// plan` gives for the file: the drawn field lived around the map's origin, the file's around its
+// own centre. A drawn field is planned as its saved file reads back now.
+void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
+{
+    station::Station s(options());
+    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
+    QVERIFY(s.start());
+    QVERIFY(s.editor()->newField());
+    // About 40 x 25 m, off the map's origin and not square to it.
+    s.editor()->draft()->setRing(ui::models::RingRef::boundary(),
+                                 {{31.7, -12.2}, {70.9, -4.1}, {66.3, 21.8}, {27.4, 14.9}});
+    QTRY_VERIFY(s.planning()->canPlan());
+    s.planning()->startPlanning();
+    QVERIFY(planned.wait(60000));
+    const QString drawn = s.planning()->digest();
+    QVERIFY(!drawn.isEmpty());
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("drawn.geojson"));
+    QVERIFY(s.editor()->saveFile(path, FieldFormat::GeoJson));
+    const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), path, QStringLiteral("--json")}, 120000);
+    QCOMPARE(cli.exitCode, 0);
+    QCOMPARE(drawn, QJsonDocument::fromJson(cli.out).object().value(QStringLiteral("digest")).toString());
 }
 
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,

@@ -89,6 +89,17 @@ QString FieldFiles::withSuffixFor(const QString& path, FieldFormat format)
     return path;
 }
 
+Field FieldFiles::asSavedGeoJson(const Field& field)
+{
+    try {
+        FieldBuildResult back = buildFields(readGeoJson(writeGeoJson({field})), {});
+        if (back.ok() && back.fields.size() == 1)
+            return std::move(back.fields.front());
+    } catch (const std::exception&) {
+    }
+    return field;
+}
+
 bool FieldFiles::isFieldFileName(const QString& path)
 {
     return openSuffixes().contains(QFileInfo(path).suffix().toLower());

@@ -360,6 +360,7 @@ void PlanningPanel::markStale()
     if (plan_ && !stale_) {
         stale_ = true;
         path_->setStale(true);
+        progress_->setValue(0); // a full bar beside a stale plan read as "planned"
         emit planStale();
     }
     updateControls();
@@ -367,6 +368,7 @@ void PlanningPanel::markStale()
 
 void PlanningPanel::setStatus(const QString& text, bool problem)
 {
+    blockedShown_ = false;
     status_->setText(text);
     // Not by colour alone: problems also start with a word that says so.
     status_->setStyleSheet(problem ? QStringLiteral("QLabel { color: #9a0000; font-weight: bold; }") : QString());
@@ -392,10 +394,14 @@ void PlanningPanel::updateControls()
     clearStartButton_->setEnabled(startGeo_.has_value());
     if (busy)
         return;
-    if (!reason.isEmpty())
+    if (!reason.isEmpty()) {
         setStatus(tr("Cannot plan: %1").arg(reason), true);
-    else if (stale_)
+        blockedShown_ = true;
+    } else if (stale_) {
         setStatus(tr("Stale: the field or a parameter changed since this plan. Press Plan to plan again."), true);
+    } else if (blockedShown_) {
+        setStatus(QString(), false); // "Cannot plan: ... No boundary yet" stayed under a valid field
+    }
 }
 
 void PlanningPanel::startPlanning()
@@ -433,7 +439,10 @@ void PlanningPanel::onFinished(std::shared_ptr<const PlanOutcome> outcome)
     if (outcome->cancelled) {
         progress_->setValue(0);
         updateControls();
-        setStatus(tr("Planning cancelled."), false);
+        // The figures below are the previous plan's: say so when it no longer fits.
+        setStatus(stale_ && plan_ ? tr("Planning cancelled. The plan shown is the previous one and stale: press Plan to plan again.")
+                                  : tr("Planning cancelled."),
+                  stale_ && plan_);
         emit planCancelled();
         return;
     }

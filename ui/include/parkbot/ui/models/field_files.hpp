@@ -43,6 +43,11 @@ public:
     /// path with the format's suffix added when it has no field suffix ("bigfield" ->
     /// "bigfield.geojson"): a file saved without one was not listed by the Open dialog.
     static QString withSuffixFor(const QString& path, FieldFormat format);
+    /// The field as saving it to GeoJSON and reading the file back gives it (the file's origin,
+    /// 9 decimals): what `parkbot plan` plans once it is saved. A field drawn in the station
+    /// (around the map's origin) planned to another digest than its saved file. Returns the
+    /// field unchanged if the trip fails (it cannot for a valid field).
+    static Field asSavedGeoJson(const Field& field);
 
     /// Reads a field file. Local metres without a datum (e.g. f2c-test_ring.json) are put
     /// around fallbackOrigin, with a note saying so.

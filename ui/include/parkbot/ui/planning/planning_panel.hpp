@@ -127,6 +127,7 @@ private:
     std::optional<Field> plannedField_;
     parkbot::planning::PlannerParams plannedParams_;
     bool stale_ = false;
+    bool blockedShown_ = false; ///< the status line is a "Cannot plan" reason
     quint64 job_ = 0;
     bool sceneJob_ = false;
 
