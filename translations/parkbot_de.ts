@@ -716,6 +716,10 @@
         <source>%1 exists. Replace it?</source>
         <translation>%1 existiert. Ersetzen?</translation>
     </message>
+    <message>
+        <source>Area undefined (a ring crosses itself), perimeter %1</source>
+        <translation>Fläche undefiniert (ein Ring kreuzt sich selbst), Umfang %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>
@@ -1143,6 +1147,14 @@ Verworfen: %3 · %4</translation>
     <message>
         <source>Failed: %1</source>
         <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>STATUS UNKNOWN (robot not heard): last seen CAPTURING as %1; it may still be capturing</source>
+        <translation>STATUS UNBEKANNT (Roboter nicht zu hören): zuletzt AUFNAHME als %1; er nimmt vielleicht noch auf</translation>
+    </message>
+    <message>
+        <source>Last known: Trash %1 frames · No trash %2 frames</source>
+        <translation>Zuletzt bekannt: Müll %1 Frames · Kein Müll %2 Frames</translation>
     </message>
 </context>
 <context>
@@ -1889,6 +1901,17 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>
             <numerusform>%n wichtige Meldung noch nicht gesehen</numerusform>
             <numerusform>%n wichtige Meldungen noch nicht gesehen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Scroll to the newest message and follow new ones again</source>
+        <translation>Zur neuesten Meldung blättern und neuen wieder folgen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n new below: show the newest</source>
+        <translation>
+            <numerusform>%n neue darunter: die neueste zeigen</numerusform>
+            <numerusform>%n neue darunter: die neuesten zeigen</numerusform>
         </translation>
     </message>
 </context>

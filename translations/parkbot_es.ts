@@ -716,6 +716,10 @@
         <source>%1 exists. Replace it?</source>
         <translation>%1 ya existe. ¿Reemplazarlo?</translation>
     </message>
+    <message>
+        <source>Area undefined (a ring crosses itself), perimeter %1</source>
+        <translation>Área indefinida (un anillo se cruza a sí mismo), perímetro %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>
@@ -1143,6 +1147,14 @@ Descartados: %3 · %4</translation>
     <message>
         <source>Failed: %1</source>
         <translation>Falló: %1</translation>
+    </message>
+    <message>
+        <source>STATUS UNKNOWN (robot not heard): last seen CAPTURING as %1; it may still be capturing</source>
+        <translation>ESTADO DESCONOCIDO (no se oye al robot): visto por última vez CAPTURANDO como %1; puede que siga capturando</translation>
+    </message>
+    <message>
+        <source>Last known: Trash %1 frames · No trash %2 frames</source>
+        <translation>Último conocido: Basura %1 imágenes · Sin basura %2 imágenes</translation>
     </message>
 </context>
 <context>
@@ -1889,6 +1901,17 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>
             <numerusform>%n mensaje importante aún sin ver</numerusform>
             <numerusform>%n mensajes importantes aún sin ver</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Scroll to the newest message and follow new ones again</source>
+        <translation>Ir al mensaje más reciente y volver a seguir los nuevos</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n new below: show the newest</source>
+        <translation>
+            <numerusform>%n nuevo debajo: mostrar el más reciente</numerusform>
+            <numerusform>%n nuevos debajo: mostrar el más reciente</numerusform>
         </translation>
     </message>
 </context>

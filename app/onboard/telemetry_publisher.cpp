@@ -150,9 +150,15 @@ void TelemetryPublisher::publish(const autonomy::MissionChange& e)
     const auto& t = e.transition;
     if (!t.accepted)
         endpoint_.statusText(4, QString::fromStdString(t.reason)); // MAV_SEVERITY_WARNING
-    else if (t.from != t.to)
-        endpoint_.statusText(t.to == MissionState::Holding || t.to == MissionState::EStopped ? 2 : 6,
-                             QString::fromStdString(mission::missionStateName(t.to) + ": " + t.reason));
+    else if (t.from != t.to) {
+        // A start that holds for localisation alone is the heading creep (no heading until the
+        // robot has moved): a notice, not the CRITICAL every start logged. Any other failsafe at
+        // the start, a hold from a running mission and an e-stop stay critical.
+        const bool startCreep = t.to == MissionState::Holding && t.from == MissionState::Armed &&
+                                t.reason == "started, holding: localisation lost";
+        const std::uint8_t severity = startCreep ? 5 : t.to == MissionState::Holding || t.to == MissionState::EStopped ? 2 : 6;
+        endpoint_.statusText(severity, QString::fromStdString(mission::missionStateName(t.to) + ": " + t.reason));
+    }
     if (t.accepted && t.to == MissionState::Armed && t.from != MissionState::Armed)
         for (const QString& text : modelReports_)
             endpoint_.statusText(6, text); // MAV_SEVERITY_INFO

@@ -120,7 +120,11 @@ void Station::buildPart1()
     stats->setObjectName(QStringLiteral("fieldStatsLabel"));
     window_->statusBar()->addPermanentWidget(stats);
     connect(editor_, &ui::tools::FieldEditorController::statsChanged, stats, [this, stats](double area, double perimeter) {
-        stats->setText(tr("Area %1, perimeter %2").arg(window_->units().area(area), window_->units().length(perimeter)));
+        // A ring that crosses itself has no area: the Field check said "undefined" while this
+        // said "Area 0.0 m²" or, after a drag, "Area 2625.0 m²".
+        const bool undefinedArea = editor_->draft()->hasBoundary() && !editor_->draft()->areaDefined();
+        stats->setText(undefinedArea ? tr("Area undefined (a ring crosses itself), perimeter %1").arg(window_->units().length(perimeter))
+                               : tr("Area %1, perimeter %2").arg(window_->units().area(area), window_->units().length(perimeter)));
     });
     connect(planning_, &ui::planning::PlanningPanel::showOnMap, window_.get(), &ui::MainWindow::fitToRect);
     connect(planning_, &ui::planning::PlanningPanel::statusMessage, window_.get(), [this](const QString& t) { window_->showStatus(t); });

@@ -427,11 +427,15 @@ void StationLive::setField(const std::optional<Field>& field)
     const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field}));
     if (geojson == fieldGeoJson_ && live_->run().hasField())
         return;
+    if (geojson == refusedGeoJson_)
+        return; // said once (every edit reaches here twice: validity and problems)
     QString error;
     if (!live_->setField(*field, autonomy::defaultMissionPlanner(), &error)) {
+        refusedGeoJson_ = geojson;
         report(kWarning, tr("The robot cannot run this field: %1").arg(error));
         return;
     }
+    refusedGeoJson_.clear();
     field_ = field;
     fieldGeoJson_ = geojson;
     if (const planning::CoveragePlan* plan = live_->run().stationPlan()) {

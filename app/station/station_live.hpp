@@ -121,6 +121,7 @@ private:
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;
+    QString refusedGeoJson_; ///< the field the robot's planner last refused (reported once)
     int missionState_ = -1;
     double lastPoseTime_s_ = -1;
     QHash<int, double> detectionTime_s_;

@@ -84,6 +84,28 @@ QMap<QString, QStringList> indexRows(const QString& dir)
 class TestCapture : public QObject {
     Q_OBJECT
 private slots:
+    // Found in an audit: with the robot unheard for 15 s while capturing, the panel read "No
+    // capture status from a robot" with Off checked, though the robot went on saving frames
+    // (25 before, 138 after). It says what it last saw, and that capturing may go on.
+    void regressionUnheardWhileCapturingIsNotShownAsOff()
+    {
+        CapturePanel panel;
+        CaptureStatus capturing;
+        capturing.state = CaptureStatus::Capturing;
+        capturing.label = 1;
+        capturing.trash = 25;
+        capturing.every = 1;
+        panel.setStatus(capturing);
+        QVERIFY(panel.stateText().contains(QStringLiteral("CAPTURING as TRASH")));
+        panel.setStatus(CaptureStatus{}); // stale: no report for 3 s
+        QVERIFY2(panel.stateText().contains(QStringLiteral("STATUS UNKNOWN")) && panel.stateText().contains(QStringLiteral("TRASH")),
+                 qPrintable(panel.stateText()));
+        QVERIFY2(panel.countsText().contains(QStringLiteral("25")), qPrintable(panel.countsText()));
+        CapturePanel fresh; // never heard: nothing to recall
+        fresh.setStatus(CaptureStatus{});
+        QCOMPARE(fresh.stateText(), QStringLiteral("No capture status from a robot"));
+    }
+
     void theOperatorCapturesFramesFromThePanel()
     {
         QTemporaryDir tmp;

@@ -30,6 +30,7 @@
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QScreen>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolTip>
@@ -98,6 +99,7 @@ private slots:
     void messagesModelPassesTheTesterAndIsBounded();
     void messagesFilterBySeverityAndText();
     void messagesBadgeStaysUntilSeen();
+    void regressionReadingBackSaysNewMessagesCame();
     void panelsFitADockWithoutClippedText();
 };
 
@@ -674,6 +676,30 @@ void TestLiveLayers::messagesFilterBySeverityAndText()
     panel.textFilter()->clear();
     panel.severityFilter()->setCurrentIndex(panel.severityFilter()->findData(7));
     QCOMPARE(panel.proxy()->rowCount(), 10);
+}
+
+// Found in an audit: scrolled up to read back, the list stopped following and sat two minutes
+// behind the newest message, with nothing saying that more had come.
+void TestLiveLayers::regressionReadingBackSaysNewMessagesCame()
+{
+    MessagesPanel panel;
+    panel.resize(420, 300);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    for (int i = 0; i < 80; ++i)
+        panel.addStationEvent(6, QStringLiteral("line %1").arg(i));
+    QTRY_VERIFY(panel.view()->verticalScrollBar()->maximum() > 0);
+    QTRY_COMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum()); // following
+    QVERIFY(!panel.showNewestButton()->isVisible());
+    panel.view()->verticalScrollBar()->setValue(0); // reading back
+    panel.addStationEvent(6, QStringLiteral("new one"));
+    panel.addStationEvent(6, QStringLiteral("new two"));
+    QVERIFY(panel.showNewestButton()->isVisible());
+    QVERIFY2(panel.showNewestButton()->text().startsWith(QStringLiteral("2 new below")), qPrintable(panel.showNewestButton()->text()));
+    QCOMPARE(panel.view()->verticalScrollBar()->value(), 0); // not yanked away from what is read
+    QTest::mouseClick(panel.showNewestButton(), Qt::LeftButton);
+    QCOMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
+    QVERIFY(!panel.showNewestButton()->isVisible());
 }
 
 void TestLiveLayers::messagesBadgeStaysUntilSeen()

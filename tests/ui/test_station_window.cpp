@@ -407,6 +407,18 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
     const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), path, QStringLiteral("--json")}, 120000);
     QCOMPARE(cli.exitCode, 0);
     QCOMPARE(drawn, QJsonDocument::fromJson(cli.out).object().value(QStringLiteral("digest")).toString());
+
+    // Regression (audit): with a ring crossing itself the Field check said "Area undefined" and
+    // the status bar "Area 0.0 m²" (or, after a drag, some number).
+    QVERIFY(s.openField(path)); // editing vertices, not drawing a new ring
+    s.editor()->beginEdit();
+    Ring crossed = s.editor()->draft()->ring(ui::models::RingRef::boundary());
+    QCOMPARE(crossed.size(), std::size_t(4));
+    std::swap(crossed[1], crossed[2]);
+    s.editor()->draft()->setRing(ui::models::RingRef::boundary(), crossed);
+    auto* stats = s.window()->findChild<QLabel*>(QStringLiteral("fieldStatsLabel"));
+    QVERIFY(stats);
+    QTRY_VERIFY2(stats->text().contains(QStringLiteral("undefined")), qPrintable(stats->text()));
 }
 
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,

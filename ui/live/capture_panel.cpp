@@ -135,6 +135,8 @@ void CapturePanel::setStatus(const CaptureStatus& s)
 {
     showing_ = true;
     shown_ = s;
+    if (s.state != CaptureStatus::Unknown)
+        lastKnown_ = s;
     QString state;
     QColor background(0xe0, 0xe0, 0xe0);
     switch (s.state) {
@@ -154,7 +156,12 @@ void CapturePanel::setStatus(const CaptureStatus& s)
         state = tr("Not enabled on this robot");
         break;
     default:
-        state = tr("No capture status from a robot");
+        state = lastKnown_.state == CaptureStatus::Capturing
+                    ? tr("STATUS UNKNOWN (robot not heard): last seen CAPTURING as %1; it may still be capturing")
+                          .arg(lastKnown_.label == 1 ? tr("TRASH") : tr("NO TRASH"))
+                    : tr("No capture status from a robot");
+        if (lastKnown_.state == CaptureStatus::Capturing)
+            background = QColor(0xc8, 0xc8, 0xc8);
         break;
     }
     QPalette pal = state_->palette();
@@ -165,12 +172,16 @@ void CapturePanel::setStatus(const CaptureStatus& s)
     for (QAbstractButton* b : labels_->buttons())
         b->setEnabled(usable);
     every_->setEnabled(usable);
-    if (QAbstractButton* b = labels_->button(s.state == CaptureStatus::Capturing ? s.label : 0))
+    // Unknown after capturing: the last label stays checked (greyed), not "Off".
+    const CaptureStatus& labelFrom = s.state == CaptureStatus::Unknown ? lastKnown_ : s;
+    if (QAbstractButton* b = labels_->button(labelFrom.state == CaptureStatus::Capturing ? labelFrom.label : 0))
         b->setChecked(true);
     if (usable && s.every > 0 && !every_->hasFocus())
         every_->setValue(s.every);
     if (s.state == CaptureStatus::NotEnabled)
         setSteadyText(counts_, tr("Start parkbot-onboard with --capture-dir DIR to capture"));
+    else if (s.state == CaptureStatus::Unknown && lastKnown_.state == CaptureStatus::Capturing)
+        setSteadyText(counts_, tr("Last known: Trash %1 frames · No trash %2 frames").arg(lastKnown_.trash).arg(lastKnown_.noTrash));
     else if (s.state == CaptureStatus::Unknown)
         setSteadyText(counts_, QStringLiteral("\u2014"));
     else

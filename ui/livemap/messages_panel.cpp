@@ -154,6 +154,13 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     badge_->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: black; border: 2px solid #b71c1c; border-radius: 4px; padding: 3px; font-weight: bold; }"));
     badge_->setVisible(false);
     badgeRow->addWidget(badge_, 1);
+    // Reading back stops the list following new messages; this says that some came, and goes
+    // back to them (the audit's list sat two minutes behind without a hint).
+    newestButton_ = new QPushButton(this);
+    newestButton_->setObjectName(QStringLiteral("showNewestMessages"));
+    newestButton_->setToolTip(tr("Scroll to the newest message and follow new ones again"));
+    newestButton_->setVisible(false);
+    badgeRow->addWidget(newestButton_);
     ackButton_ = new QPushButton(tr("Mark all seen"), this);
     ackButton_->setObjectName(QStringLiteral("acknowledgeMessages"));
     ackButton_->setToolTip(tr("Count every important message as seen"));
@@ -186,6 +193,17 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     detail_->setMinimumHeight(detail_->fontMetrics().height() * 2 + 8);
     layout->addWidget(detail_);
     connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this] { showDetail(); });
+    connect(newestButton_, &QPushButton::clicked, this, [this] {
+        view_->scrollToBottom();
+        newBelow_ = 0;
+        newestButton_->setVisible(false);
+    });
+    connect(view_->verticalScrollBar(), &QScrollBar::valueChanged, this, [this](int value) {
+        if (value >= view_->verticalScrollBar()->maximum() - 2 && newBelow_ > 0) {
+            newBelow_ = 0;
+            newestButton_->setVisible(false);
+        }
+    });
 
     seenTimer_ = new QTimer(this);
     seenTimer_->setInterval(kSeenCheck_ms);
@@ -215,8 +233,13 @@ void MessagesPanel::onAppended(quint64 serial, int severity)
 {
     // Follow the newest message while the operator is at the bottom (not reading back).
     QScrollBar* bar = view_->verticalScrollBar();
-    if (bar->value() >= bar->maximum() - 2)
+    if (bar->value() >= bar->maximum() - 2) {
         QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
+    } else {
+        ++newBelow_;
+        newestButton_->setText(tr("%n new below: show the newest", nullptr, newBelow_));
+        newestButton_->setVisible(true);
+    }
     if (!view_->currentIndex().isValid())
         showDetail();
     if (isImportant(severity)) {

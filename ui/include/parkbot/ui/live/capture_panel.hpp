@@ -48,6 +48,9 @@ private:
     QButtonGroup* labels_ = nullptr;
     QSpinBox* every_ = nullptr;
     comms::station::CaptureStatus shown_; ///< the robot's last report, shown again after a refusal
+    /// The last report that was not Unknown: a robot that goes unheard while capturing may well
+    /// go on capturing (it saves onboard), so the panel says so instead of "Off".
+    comms::station::CaptureStatus lastKnown_;
     bool showing_ = false; ///< setStatus is moving the controls: not the operator's request
 };
 

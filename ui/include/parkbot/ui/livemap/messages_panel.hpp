@@ -64,6 +64,8 @@ public:
     QComboBox* severityFilter() const { return severityBox_; }
     QLineEdit* textFilter() const { return textBox_; }
     QPushButton* acknowledgeButton() const { return ackButton_; }
+    /// "3 new below: show the newest", shown while the operator reads back and messages arrive.
+    QPushButton* showNewestButton() const { return newestButton_; }
     /// The full text of the current message (or the newest shown), word-wrapped.
     QLabel* detailLabel() const { return detail_; }
     int unseenImportant() const { return static_cast<int>(unseen_.size()); }
@@ -95,6 +97,8 @@ private:
     QLabel* badge_ = nullptr;
     QLabel* detail_ = nullptr;
     QPushButton* ackButton_ = nullptr;
+    QPushButton* newestButton_ = nullptr;
+    int newBelow_ = 0; ///< messages appended while the list was scrolled up
     QTimer* seenTimer_ = nullptr;
     QElapsedTimer clock_;
     std::map<quint64, qint64> unseen_; ///< serial -> ms it has been on screen since, -1 not
