@@ -27,6 +27,7 @@
 #include "parkbot/ui/planning/planning_panel.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
 #include "parkbot/ui/models/field_draft.hpp"
+#include "parkbot/ui/local_number.hpp"
 #include "parkbot/ui/units.hpp"
 #include "process_run.hpp"
 #include "test_data.hpp"
@@ -521,6 +522,7 @@ void TestStationWindow::regressionGermanNumbersFollowTheLocale()
         QVERIFY2(ui::livemap::coverageProgressText(0.423, 12.4, 200).contains(QStringLiteral("42,3 %")),
                  qPrintable(ui::livemap::coverageProgressText(0.423, 12.4, 200)));
         QCOMPARE(ui::Units{}.length(1234.5), QStringLiteral("1,23 km"));
+        QCOMPARE(ui::decimal(2014.0, 0), QStringLiteral("2014")); // never "2.014" (two, in German)
         QVERIFY2(ui::Units{}.latLon({48.1370012, 11.5750034, 0}).startsWith(QStringLiteral("48.1370012° N")),
                  qPrintable(ui::Units{}.latLon({48.1370012, 11.5750034, 0})));
     }

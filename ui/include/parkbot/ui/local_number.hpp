@@ -7,12 +7,15 @@
 
 namespace parkbot::ui {
 
-/// `value` with `decimals` places in QLocale() ("0,50" and "1.234,5" in German, "0.50" and
-/// "1,234.5" in English; the C locale groups nothing). Not for coordinates (they keep decimal
+/// `value` with `decimals` places in QLocale()'s decimal mark ("0,50" and "1234,5" in German,
+/// "0.50" and "1234.5" in English), never grouped. Not for coordinates (they keep decimal
 /// points, to be pasted into other tools) nor for anything a program reads back.
 inline QString decimal(double value, int decimals)
 {
-    return QLocale().toString(value, 'f', decimals);
+    // No thousands separators: "acknowledged in 2,014 ms" read as two milliseconds.
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+    return locale.toString(value, 'f', decimals);
 }
 
 } // namespace parkbot::ui
