@@ -141,7 +141,7 @@ int list(const QStringList& args)
                 << pct(t.figures.navigation).rightJustified(4) << ' ' << pct(t.figures.detection).rightJustified(4) << ' '
                 << pct(t.figures.pickup).rightJustified(4) << ' ' << pct(t.figures.total).rightJustified(5) << "  "
                 << QString::fromStdString(t.fieldName) << " / " << QString::fromStdString(t.robotName) << '\n';
-        out << rows.size() << " trials in " << parser.value(db) << '\n';
+        out << rows.size() << (rows.size() == 1 ? " trial in " : " trials in ") << parser.value(db) << '\n';
         return kExitOk;
     } catch (const Error& e) {
         return fail(command, QString::fromUtf8(e.what()));
@@ -204,6 +204,12 @@ int show(const QStringList& args)
             << QString::fromStdString(t->outcome.empty() ? "recording" : t->outcome) << '\n';
         if (!t->error.empty())
             out << "  " << QString::fromStdString(t->error) << '\n';
+        // What --json says too: how long, by whom, with which model and rule.
+        out << "  duration " << (t->duration_s ? QString::number(*t->duration_s, 'f', 1) + QStringLiteral(" s (robot time)") : QStringLiteral("unknown"))
+            << ", operator " << (t->operatorName.empty() ? QStringLiteral("-") : QString::fromStdString(t->operatorName)) << ", model "
+            << (t->modelVersion.empty() ? QStringLiteral("-") : QString::fromStdString(t->modelVersion)) << '\n';
+        if (!t->thresholdsJson.empty())
+            out << "  thresholds " << QString::fromStdString(t->thresholdsJson) << '\n';
         if (t->figures.navigation)
             out << "  Table IV: navigation " << t->figures.drivenOver << '/' << t->figures.items << ", detection "
                 << t->figures.detected << '/' << t->figures.drivenOver << ", pickup " << t->figures.pickedOfDetected << '/'
@@ -262,7 +268,12 @@ int note(const QStringList& args)
     if (!id)
         return fail(command, error, kExitUsage);
     try {
-        openStore(parser.value(db), StoreAccess::Write)->setNote(id, parser.positionalArguments()[1].toStdString());
+        auto store = openStore(parser.value(db), StoreAccess::Write);
+        const std::optional<records::TrialRow> before = store->trial(id);
+        store->setNote(id, parser.positionalArguments()[1].toStdString());
+        // Said, as delete says it: a note replaces the one before without a trace otherwise.
+        progress(before && !before->notes.empty() ? QStringLiteral("trial %1: note saved (it replaced: %2)").arg(id).arg(QString::fromStdString(before->notes))
+                                                  : QStringLiteral("trial %1: note saved").arg(id));
         return kExitOk;
     } catch (const Error& e) {
         return fail(command, QString::fromUtf8(e.what()));

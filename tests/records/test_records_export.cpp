@@ -134,9 +134,18 @@ void TestRecordsExport::listAndShowKeepTheContract()
     r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("note"), QString::number(trial_), QStringLiteral("windy, dew"),
                           QStringLiteral("--db"), db_});
     QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.err.contains("note saved"), r.err.constData()); // regression (audit): it said nothing
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("note"), QString::number(trial_), QStringLiteral("windy, dew, wet"),
+                          QStringLiteral("--db"), db_});
+    QVERIFY2(r.err.contains("it replaced: windy, dew"), r.err.constData()); // the old note was replaced without a trace
     r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--db"), db_,
                           QStringLiteral("--json")});
-    QCOMPARE(lastJson(r.out).value(QLatin1String("notes")).toString(), QStringLiteral("windy, dew"));
+    QCOMPARE(lastJson(r.out).value(QLatin1String("notes")).toString(), QStringLiteral("windy, dew, wet"));
+    // The text view names what --json does: duration, operator, model (regression: it left them out).
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--db"), db_});
+    QVERIFY2(r.out.contains("duration ") && r.out.contains("operator ") && r.out.contains("model "), r.out.constData());
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--db"), db_});
+    QVERIFY2(r.out.contains("1 trial in "), r.out.constData()); // not "1 trials"
 }
 
 void TestRecordsExport::tlogExportParsesInNodeMavlink()
