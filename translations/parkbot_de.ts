@@ -859,6 +859,10 @@
         <source>The simulated robot has stopped: %1. Start the demo again to get a robot.</source>
         <translation>Der simulierte Roboter ist gestoppt: %1. Die Demo erneut starten, um einen Roboter zu bekommen.</translation>
     </message>
+    <message>
+        <source>Operator: %1 sent</source>
+        <translation>Bediener: %1 gesendet</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>

@@ -859,6 +859,10 @@
         <source>The simulated robot has stopped: %1. Start the demo again to get a robot.</source>
         <translation>El robot simulado se ha detenido: %1. Inicie la demo de nuevo para tener un robot.</translation>
     </message>
+    <message>
+        <source>Operator: %1 sent</source>
+        <translation>Operador: %1 enviado</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>

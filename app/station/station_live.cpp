@@ -101,6 +101,18 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
                 }
             });
     connect(&live_->run(), &comms::station::RunController::message, &messages_, &ui::livemap::MessagesPanel::addStationEvent);
+    // The operator's own commands in the log beside the robot's answers (only the answers were).
+    // The e-stop says itself in the readiness line; its resends would flood the list.
+    connect(&live_->run(), &comms::station::RunController::commandChanged, &messages_,
+            [this](const QString& key, int state, int attempts, double, const QString&) {
+                if (state == int(comms::station::RunController::CommandState::Pending) && attempts == 1 && key != QStringLiteral("estop")
+                    && !sentLogged_.contains(key))
+                    messages_.addStationEvent(kInfo, tr("Operator: %1 sent").arg(key));
+                if (state == int(comms::station::RunController::CommandState::Pending))
+                    sentLogged_.insert(key);
+                else
+                    sentLogged_.remove(key);
+            });
     connect(recorder_.get(), &records::TrialRecorder::recordingFailed, this, [this](const QString& m) {
         report(kError, tr("Recording stopped (supervision goes on): %1").arg(m));
     }, Qt::QueuedConnection);

@@ -10,6 +10,7 @@
 #include "parkbot/perception/decision_rule.hpp"
 
 #include <QObject>
+#include <QSet>
 #include <QHash>
 #include <QList>
 #include <QPointer>
@@ -121,6 +122,7 @@ private:
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;
+    QSet<QString> sentLogged_; ///< commands pending whose sending is in the messages already
     QString refusedGeoJson_; ///< the field the robot's planner last refused (reported once)
     int missionState_ = -1;
     double lastPoseTime_s_ = -1;

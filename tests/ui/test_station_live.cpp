@@ -34,6 +34,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QShortcut>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QProgressBar>
@@ -395,6 +396,9 @@ void TestStationLive::supervisesTheRealRobot()
     holdButton(arm, 1200);
     QTRY_VERIFY_WITH_TIMEOUT(acknowledged(*commands, QStringLiteral("arm")), 5000);
     QVERIFY2(commands->outcomeText(QStringLiteral("arm")).contains(QStringLiteral(" ms")), qPrintable(commands->outcomeText("arm")));
+    // Regression (audit): outcomes carried no time, so an old one read as the answer to a new press.
+    QVERIFY2(commands->outcomeText(QStringLiteral("arm")).contains(QRegularExpression(QStringLiteral("\\(\\d\\d:\\d\\d:\\d\\d\\)$"))),
+             qPrintable(commands->outcomeText("arm")));
     QSignalSpy poses(station.monitor(), &RobotMonitor::pose);
     QSignalSpy verdicts(station.monitor(), &RobotMonitor::frameVerdict);
     QSignalSpy thumbnails(station.monitor(), &RobotMonitor::thumbnail);

@@ -590,6 +590,11 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
         return false;
     };
     QTRY_VERIFY_WITH_TIMEOUT(saidStopped(), 5000);
+    // Regression (audit): the operator's commands were not in the messages, only the answers.
+    bool armLogged = false;
+    for (int r = 0; r < s.messages()->model()->rowCount(); ++r)
+        armLogged = armLogged || s.messages()->model()->message(r).text == QStringLiteral("Operator: arm sent");
+    QVERIFY(armLogged);
 
     const auto [row, counts] = onlyTrial(o.databasePath);
     QVERIFY2(row.id > 0, "not exactly one trial recorded");

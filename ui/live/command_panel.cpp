@@ -10,6 +10,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QShortcut>
+#include <QTime>
 #include <QVBoxLayout>
 
 namespace parkbot::ui::live {
@@ -167,6 +168,9 @@ void CommandPanel::showCommand(const QString& key, int state, int attempts, doub
         break;
     case RunController::CommandState::Failed: text = tr("\u2716 failed: %1").arg(detail); break;
     }
+    // When it was answered: an outcome from an hour ago looked like the answer to this press.
+    if (static_cast<RunController::CommandState>(state) != RunController::CommandState::Pending)
+        text += QStringLiteral(" (%1)").arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")));
     l->setText(text);
     l->setToolTip(text);
 }
