@@ -1348,6 +1348,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <source>no link open</source>
         <translation>keine Verbindung offen</translation>
     </message>
+    <message>
+        <source>MANUAL DRIVE: the arrow keys drive the robot</source>
+        <translation>MANUELLES FAHREN: die Pfeiltasten fahren den Roboter</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::live::StatusPanel</name>

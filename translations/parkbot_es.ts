@@ -1348,6 +1348,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <source>no link open</source>
         <translation>ningún enlace abierto</translation>
     </message>
+    <message>
+        <source>MANUAL DRIVE: the arrow keys drive the robot</source>
+        <translation>CONDUCCIÓN MANUAL: las flechas mueven el robot</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::live::StatusPanel</name>

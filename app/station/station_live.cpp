@@ -244,6 +244,7 @@ void StationLive::buildMenus()
     drive->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
     drive->setToolTip(tr("Arrow keys drive the armed or paused robot; it stops when a key is released or the window loses focus"));
     connect(drive, &QAction::toggled, drive_, &ui::live::ManualDriveController::setEnabled);
+    connect(drive, &QAction::toggled, readiness_, &ui::live::ReadinessBar::setManualDrive);
     QAction* centre = robot->addAction(tr("&Centre on robot"));
     centre->setObjectName(QStringLiteral("actionCentreOnRobot"));
     centre->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));

@@ -242,6 +242,14 @@ void TestStationLive::readinessReasons()
     const ReadinessReport notReady = evaluateReadiness(in);
     bar.setReadiness(int(notReady.state), readinessName(notReady.state), notReady.reasons);
     QVERIFY(bar.stateText().contains(QStringLiteral("NOT READY")));
+    // Regression (audit): with manual drive on, the arrow keys drove a robot the line called
+    // only "PAUSED". The line says MANUAL DRIVE until it is switched off.
+    bar.setManualDrive(true);
+    QVERIFY(bar.reasonsText().startsWith(QStringLiteral("MANUAL DRIVE")));
+    bar.setReadiness(int(ReadinessState::Paused), readinessName(ReadinessState::Paused), {});
+    QVERIFY(bar.reasonsText().contains(QStringLiteral("MANUAL DRIVE")));
+    bar.setManualDrive(false);
+    QVERIFY(!bar.reasonsText().contains(QStringLiteral("MANUAL DRIVE")));
 }
 
 // Regression: the bar grew by 6 px whenever a reason wrapped to a second line or a state's

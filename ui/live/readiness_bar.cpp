@@ -79,6 +79,25 @@ QString ReadinessBar::reasonsText() const { return reasons_->text(); }
 
 void ReadinessBar::setReadiness(int state, const QString& text, const QStringList& reasons)
 {
+    state_value_ = state;
+    text_ = text;
+    reasonList_ = reasons;
+    render();
+}
+
+void ReadinessBar::setManualDrive(bool on)
+{
+    manualDrive_ = on;
+    render();
+}
+
+void ReadinessBar::render()
+{
+    const int state = state_value_;
+    const QString& text = text_;
+    QStringList reasons = reasonList_;
+    if (manualDrive_)
+        reasons.prepend(tr("MANUAL DRIVE: the arrow keys drive the robot"));
     const Look look = lookOf(static_cast<ReadinessState>(state));
     QPalette pal = palette();
     pal.setColor(QPalette::Window, look.background);

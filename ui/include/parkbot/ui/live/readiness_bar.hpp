@@ -20,9 +20,18 @@ public slots:
     /// state: comms::station::ReadinessState as int (Readiness::changed).
     void setReadiness(int state, const QString& text, const QStringList& reasons);
 
+    /// Manual drive on: the line says so beside the state (the arrow keys drove a "PAUSED" robot
+    /// with nothing on screen saying they would).
+    void setManualDrive(bool on);
+
 private:
+    void render();
     QLabel* state_;
     QLabel* reasons_;
+    int state_value_ = 0;
+    QString text_;
+    QStringList reasonList_;
+    bool manualDrive_ = false;
 };
 
 } // namespace parkbot::ui::live
