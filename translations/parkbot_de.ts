@@ -863,6 +863,10 @@
         <source>Operator: %1 sent</source>
         <translation>Bediener: %1 gesendet</translation>
     </message>
+    <message>
+        <source>RTK corrections: %1</source>
+        <translation>RTK-Korrekturen: %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -4447,6 +4451,14 @@ Leertaste: abspielen oder pausieren · Links/Rechts: 1 s · Umschalt+Links/Recht
     <message>
         <source>⚠ CORRECTIONS STOPPED: %1</source>
         <translation>⚠ KORREKTUREN GESTOPPT: %1</translation>
+    </message>
+    <message>
+        <source>⚠ NO CORRECTIONS from the caster for %1 s: check host, port and mountpoint.</source>
+        <translation>⚠ KEINE KORREKTUREN vom Caster seit %1 s: Host, Port und Mountpoint prüfen.</translation>
+    </message>
+    <message>
+        <source>⚠ NO CORRECTIONS from the caster yet: %1</source>
+        <translation>⚠ NOCH KEINE KORREKTUREN vom Caster: %1</translation>
     </message>
 </context>
 <context>

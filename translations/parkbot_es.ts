@@ -863,6 +863,10 @@
         <source>Operator: %1 sent</source>
         <translation>Operador: %1 enviado</translation>
     </message>
+    <message>
+        <source>RTK corrections: %1</source>
+        <translation>Correcciones RTK: %1</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -4447,6 +4451,14 @@ Espacio: reproducir o pausar · Izquierda/Derecha: 1 s · Mayús+Izquierda/Derec
     <message>
         <source>⚠ CORRECTIONS STOPPED: %1</source>
         <translation>⚠ CORRECCIONES DETENIDAS: %1</translation>
+    </message>
+    <message>
+        <source>⚠ NO CORRECTIONS from the caster for %1 s: check host, port and mountpoint.</source>
+        <translation>⚠ SIN CORRECCIONES del caster desde hace %1 s: compruebe host, puerto y punto de montaje.</translation>
+    </message>
+    <message>
+        <source>⚠ NO CORRECTIONS from the caster yet: %1</source>
+        <translation>⚠ TODAVÍA SIN CORRECCIONES del caster: %1</translation>
     </message>
 </context>
 <context>

@@ -207,6 +207,13 @@ void StationLive::buildPanels()
     auto* connection = new ui::live::ConnectionWidget(live_->connection());
     camera_ = new ui::livemap::CameraPanel;
     auto* rtkPanel = new ui::rtk::RtkPanel(*rtk_);
+    rtkPanel_ = rtkPanel;
+    // The caster's failures in the messages too (they were only in the panel's status line).
+    connect(rtk_.get(), &gnss::RtkCorrectionsSession::problem, this, [this](const QString& why) { report(kWarning, tr("RTK corrections: %1").arg(why)); });
+    connect(rtk_.get(), &gnss::RtkCorrectionsSession::phaseChanged, this, [this](gnss::RtkCorrectionsSession::Phase phase, const QString& text) {
+        if (phase == gnss::RtkCorrectionsSession::Phase::Failed || phase == gnss::RtkCorrectionsSession::Phase::Retrying)
+            report(kWarning, tr("RTK corrections: %1").arg(text));
+    });
     auto* boundaryWidget = new ui::rtk::BoundaryRecorderWidget(*boundary_);
 
     window_.addPanel(connection, tr("Connection"), Qt::RightDockWidgetArea, QStringLiteral("dockConnection"));
@@ -427,7 +434,7 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
     if (changed)
         showCoverage();
     if (s.hasPose && s.fixType >= 2)
-        rtk_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0);
+        rtkPanel_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0); // the panel shows it and hands it on (GGA)
 }
 
 void StationLive::setField(const std::optional<Field>& field)

@@ -51,6 +51,9 @@ class ManualDriveController;
 class ReadinessBar;
 class StatusPanel;
 } // namespace live
+namespace rtk {
+class RtkPanel;
+}
 namespace security {
 class SigningStatusIndicator;
 }
@@ -117,6 +120,7 @@ private:
     ui::livemap::CoverageLayer* coverage_ = nullptr;
     ui::livemap::DetectionLayer* detections_ = nullptr;
     ui::security::SigningStatusIndicator* signingIndicator_ = nullptr;
+    ui::rtk::RtkPanel* rtkPanel_ = nullptr;
     QLabel* coverageLabel_ = nullptr; ///< status bar: covered %, area left, ETA (or "mission done")
     void showCoverage();
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)

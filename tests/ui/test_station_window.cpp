@@ -25,6 +25,7 @@
 #include "parkbot/ui/map/map_view.hpp"
 #include "parkbot/ui/planning/plan_layers.hpp"
 #include "parkbot/ui/planning/planning_panel.hpp"
+#include "parkbot/ui/rtk/rtk_panel.hpp"
 #include "parkbot/ui/tools/field_editor_controller.hpp"
 #include "parkbot/ui/models/field_draft.hpp"
 #include "parkbot/ui/local_number.hpp"
@@ -565,6 +566,17 @@ void TestStationWindow::demoRunsTheRealRobotOnTheMapAndRecordsIt()
     QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->frameCount() > 20, 30000);
     QTRY_VERIFY_WITH_TIMEOUT(live->cameraPanel()->detectionCount() > 0, 90000);
     QCOMPARE(int(live->live().readiness().report().state), int(comms::station::ReadinessState::Running));
+    // Regression (audit): the RTK panel said "Robot position: unknown" while the robot reported
+    // an RTK fix: the position went to the corrections session, never to the panel.
+    auto* rtk = s.window()->findChild<ui::rtk::RtkPanel*>();
+    QVERIFY(rtk);
+    const auto roverText = [rtk] {
+        for (const QLabel* l : rtk->findChildren<QLabel*>())
+            if (l->text().startsWith(QStringLiteral("Robot position:")))
+                return l->text();
+        return QString();
+    };
+    QTRY_VERIFY2(!roverText().contains(QStringLiteral("unknown")), qPrintable(roverText()));
     // Closing the window during the run asks first (it would abort the run); "no" keeps it going.
     QString asked;
     s.setCloseConfirmation([&](const QString& q) {

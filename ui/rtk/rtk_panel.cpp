@@ -279,8 +279,12 @@ void RtkPanel::onUpdated()
         alarm_->setText(steady > 0 ? tr("\u26a0 CORRECTIONS STOPPED, now resuming: %1 s of steady data (clears after %2 s)")
                                          .arg(decimal(steady, 0))
                                          .arg(decimal(session_.alarm().options().clearAfter_s, 0))
-                                   : tr("\u26a0 CORRECTIONS STOPPED: none for %1 s. The robot loses RTK fixed soon.")
-                                         .arg(decimal(session_.alarm().silence_s(t), 0)));
+                           : session_.relayedMessages() == 0
+                               // None ever came: nothing "stopped" (the robot may have its own).
+                               ? tr("\u26a0 NO CORRECTIONS from the caster for %1 s: check host, port and mountpoint.")
+                                     .arg(decimal(session_.alarm().silence_s(t), 0))
+                               : tr("\u26a0 CORRECTIONS STOPPED: none for %1 s. The robot loses RTK fixed soon.")
+                                     .arg(decimal(session_.alarm().silence_s(t), 0)));
     }
 }
 
@@ -288,7 +292,8 @@ void RtkPanel::onAlarm(bool raised, const QString& text)
 {
     alarm_->setVisible(raised);
     if (raised)
-        alarm_->setText(tr("\u26a0 CORRECTIONS STOPPED: %1").arg(text));
+        alarm_->setText(session_.relayedMessages() == 0 ? tr("\u26a0 NO CORRECTIONS from the caster yet: %1").arg(text)
+                                                        : tr("\u26a0 CORRECTIONS STOPPED: %1").arg(text));
 }
 
 void RtkPanel::setBusy(bool connected)
