@@ -211,8 +211,10 @@ void StationLive::buildPanels()
     // The caster's failures in the messages too (they were only in the panel's status line).
     connect(rtk_.get(), &gnss::RtkCorrectionsSession::problem, this, [this](const QString& why) { report(kWarning, tr("RTK corrections: %1").arg(why)); });
     connect(rtk_.get(), &gnss::RtkCorrectionsSession::phaseChanged, this, [this](gnss::RtkCorrectionsSession::Phase phase, const QString& text) {
-        if (phase == gnss::RtkCorrectionsSession::Phase::Failed || phase == gnss::RtkCorrectionsSession::Phase::Retrying)
+        const bool bad = phase == gnss::RtkCorrectionsSession::Phase::Failed || phase == gnss::RtkCorrectionsSession::Phase::Retrying;
+        if (bad && text != lastRtkProblem_) // a retry every 10 s says the same: once
             report(kWarning, tr("RTK corrections: %1").arg(text));
+        lastRtkProblem_ = bad ? text : QString();
     });
     auto* boundaryWidget = new ui::rtk::BoundaryRecorderWidget(*boundary_);
 

@@ -127,7 +127,8 @@ private:
     std::optional<Field> field_;
     QString fieldGeoJson_;
     QSet<QString> sentLogged_; ///< commands pending whose sending is in the messages already
-    QString refusedGeoJson_; ///< the field the robot's planner last refused (reported once)
+    QString refusedGeoJson_;
+    QString lastRtkProblem_; ///< the caster's failure last reported (retries repeat it) ///< the field the robot's planner last refused (reported once)
     int missionState_ = -1;
     double lastPoseTime_s_ = -1;
     QHash<int, double> detectionTime_s_;
