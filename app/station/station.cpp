@@ -211,9 +211,10 @@ void Station::fieldValidityChanged()
         planning_->discardPlan();
     }
     if (std::optional<Field> f = editor_->validField()) {
-        // A drawn or edited field is planned as its saved file will read back, so saving it
-        // does not change the plan (nor make it differ from `parkbot plan` on the file).
-        if (editor_->isDirty() || editor_->filePath().isEmpty())
+        // A drawn or edited field (saved or not) is planned as its GeoJSON reads back, so saving
+        // it does not change the plan, nor make it differ from `parkbot plan` on the file; one
+        // opened and untouched is the file's own already.
+        if (!editor_->isAsOpened())
             f = ui::models::FieldFiles::asSavedGeoJson(*f);
         live_->setField(f);
         planning_->setField(std::move(f));

@@ -263,7 +263,9 @@ void RunController::abort()
 void RunController::estop()
 {
     pendingOutcome_ = QStringLiteral("e-stopped");
-    setEStopOwed(true);
+    // Owed to a robot we have (unheard or not); with none, it fails at once, saying so.
+    if (vehicle_ && link_)
+        setEStopOwed(true);
     sendEStop();
 }
 

@@ -409,6 +409,12 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
     const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), path, QStringLiteral("--json")}, 120000);
     QCOMPARE(cli.exitCode, 0);
     QCOMPARE(drawn, QJsonDocument::fromJson(cli.out).object().value(QStringLiteral("digest")).toString());
+    // Saved (no longer dirty, still drawn around the map's origin): planned again, the same.
+    planned.clear();
+    QTRY_VERIFY(s.planning()->canPlan());
+    s.planning()->startPlanning();
+    QVERIFY(planned.wait(60000));
+    QCOMPARE(s.planning()->digest(), drawn);
 
     // Regression (audit): with a ring crossing itself the Field check said "Area undefined" and
     // the status bar "Area 0.0 m²" (or, after a drag, some number).

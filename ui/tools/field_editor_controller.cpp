@@ -263,6 +263,7 @@ bool FieldEditorController::newField()
     draft_->setState(state);
     saved_ = state;
     filePath_.clear();
+    asOpened_ = false;
     updateDirty();
     setEditing(true);
     activateTool(boundaryTool_);
@@ -324,6 +325,7 @@ bool FieldEditorController::openFile(const QString& path)
     }
     adoptState(opened.state);
     filePath_ = path;
+    asOpened_ = true;
     for (const QString& note : opened.notes)
         emit statusMessage(note);
     return true;
@@ -343,6 +345,7 @@ bool FieldEditorController::saveFile(const QString& path, FieldFormat format)
         return false;
     }
     filePath_ = path;
+    asOpened_ = false;
     markSaved();
     emit statusMessage(tr("Field saved to %1.").arg(path));
     return true;
@@ -359,6 +362,7 @@ bool FieldEditorController::loadState(const models::FieldDraftState& state, cons
         return false;
     }
     filePath_.clear();
+    asOpened_ = false;
     emit statusMessage(tr("Opened %1.").arg(source));
     return true;
 }

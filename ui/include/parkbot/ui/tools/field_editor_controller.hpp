@@ -56,6 +56,9 @@ public:
     QString statsText() const;
     /// The file last opened or saved (empty for a new field).
     QString filePath() const { return filePath_; }
+    /// The field is exactly what openFile() read from filePath() (not drawn, edited or saved
+    /// here since): its coordinates and frame are the file's own, as `parkbot plan` reads them.
+    bool isAsOpened() const { return asOpened_ && !isDirty(); }
 
     /// Asked before edits or an unsaved field are thrown away; returns true to discard.
     /// Default: a question box. Tests answer it themselves.
@@ -147,6 +150,7 @@ private:
     models::FieldDraftState editStart_;
     models::FieldDraftState saved_;
     QString filePath_;
+    bool asOpened_ = false;
     Confirmation confirm_;
     struct LiveStats {
         double area_m2 = 0;
