@@ -140,6 +140,27 @@ QJsonObject trialShown(const QString& db, qint64 id)
     return QJsonDocument::fromJson(r.out).object();
 }
 
+/// The paper field on a real robot (speed-up 5) brought to Running from the desk: connect, RTK
+/// fixed, upload, arm, start. Check QTest::currentTestFailed() after it.
+void runPaperFieldToRunning(Desk& desk, OnboardProcess& robot)
+{
+    const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
+    QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
+    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
+    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
+    robot.start(port);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    RunController& run = desk.station.run();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
+    run.upload();
+    QVERIFY(run.currentTrial() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
+    run.arm();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("arm"), RunController::CommandState::Acknowledged), 5000);
+    run.start();
+    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 20000);
+}
+
 } // namespace
 
 class TestStationLiveRun : public QObject {
@@ -312,23 +333,12 @@ void TestStationLiveRun::closingTheStationEndsTheTrial()
 {
     Desk desk;
     QVERIFY(desk.open());
-    const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
-    QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
     OnboardProcess robot(simOptions(5));
-    robot.start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    runPaperFieldToRunning(desk, robot);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
-    run.upload();
     const qint64 trial = run.currentTrial();
-    QVERIFY(trial > 0);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
-    run.arm();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("arm"), RunController::CommandState::Acknowledged), 5000);
-    run.start();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 20000);
 
     // The station closes (as StationLive's destructor does): the trial ends, the robot aborts.
     run.stationClosing(QStringLiteral("station closed"));
@@ -348,21 +358,11 @@ void TestStationLiveRun::regressionEStopDuringAnOutageIsDeliveredWhenTheLinkRetu
 {
     Desk desk;
     QVERIFY(desk.open());
-    const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
-    QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
     OnboardProcess robot(simOptions(5));
-    robot.start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    runPaperFieldToRunning(desk, robot);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
-    run.upload();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("upload"), RunController::CommandState::Acknowledged), 30000);
-    run.arm();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("arm"), RunController::CommandState::Acknowledged), 5000);
-    run.start();
-    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 20000);
 
     const pid_t pid = static_cast<pid_t>(robot.processId());
     QVERIFY(pid > 0);

@@ -79,7 +79,7 @@ QString ReadinessBar::reasonsText() const { return reasons_->text(); }
 
 void ReadinessBar::setReadiness(int state, const QString& text, const QStringList& reasons)
 {
-    state_value_ = state;
+    stateValue_ = state;
     text_ = text;
     reasonList_ = reasons;
     render();
@@ -93,7 +93,7 @@ void ReadinessBar::setManualDrive(bool on)
 
 void ReadinessBar::render()
 {
-    const int state = state_value_;
+    const int state = stateValue_;
     const QString& text = text_;
     QStringList reasons = reasonList_;
     if (manualDrive_)

@@ -28,7 +28,7 @@ private:
     void render();
     QLabel* state_;
     QLabel* reasons_;
-    int state_value_ = 0;
+    int stateValue_ = 0;
     QString text_;
     QStringList reasonList_;
     bool manualDrive_ = false;
