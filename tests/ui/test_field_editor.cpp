@@ -676,6 +676,11 @@ void TestFieldEditor::fieldLibraryKeepsVersions()
     e.controller->save();
     const Field v1 = *e.controller->validField();
     FieldLibraryDialog dialog(&library, e.controller);
+    // Regression (audit): "&Fields (latest version):" showed its ampersand (a mnemonic label
+    // without a buddy).
+    for (const QLabel* l : dialog.findChildren<QLabel*>())
+        if (l->text().contains(QLatin1Char('&')))
+            QVERIFY2(l->buddy(), qPrintable(l->text()));
     dialog.nameEdit()->setText(QStringLiteral("Great lawn"));
     QSignalSpy saved(&dialog, &FieldLibraryDialog::versionSaved);
     QVERIFY(dialog.saveCurrent());

@@ -39,16 +39,21 @@ FieldLibraryDialog::FieldLibraryDialog(records::FieldLibrary* library, FieldEdit
     resize(640, 480);
     auto* layout = new QVBoxLayout(this);
 
-    layout->addWidget(new QLabel(tr("&Fields (latest version):"), this));
+    // Labels with a mnemonic need their buddy, or the "&" shows (the audit saw "&Fields").
+    auto* fieldsLabel = new QLabel(tr("&Fields (latest version):"), this);
+    layout->addWidget(fieldsLabel);
     fields_ = new QTreeWidget(this);
+    fieldsLabel->setBuddy(fields_);
     fields_->setObjectName(QStringLiteral("libraryFields"));
     fields_->setHeaderLabels({tr("Name"), tr("Version"), tr("Saved (UTC)"), tr("Area")});
     fields_->setRootIsDecorated(false);
     fields_->setToolTip(tr("Fields stored in the station's records"));
     layout->addWidget(fields_, 2);
 
-    layout->addWidget(new QLabel(tr("&Versions of the selected field:"), this));
+    auto* versionsLabel = new QLabel(tr("&Versions of the selected field:"), this);
+    layout->addWidget(versionsLabel);
     versions_ = new QTreeWidget(this);
+    versionsLabel->setBuddy(versions_);
     versions_->setObjectName(QStringLiteral("libraryVersions"));
     versions_->setHeaderLabels({tr("Version"), tr("Saved (UTC)"), tr("Area")});
     versions_->setRootIsDecorated(false);
