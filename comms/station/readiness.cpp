@@ -16,6 +16,14 @@ namespace {
 QString tr(const char* s) { return QCoreApplication::translate("parkbot::comms::station", s); }
 } // namespace
 
+namespace {
+/// "no heartbeat from robot 1 for 42 s", counting on from the 3 s that make a link lost.
+QString silenceReason(const RobotSnapshot& s)
+{
+    return tr("no heartbeat from robot %1 for %2 s").arg(s.sysid).arg(std::max(3, int(s.lastHeard_s)));
+}
+} // namespace
+
 QString readinessName(ReadinessState s)
 {
     switch (s) {
@@ -43,7 +51,7 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
         if (!in.linkOpen)
             r.reasons << tr("no link open");
         else if (!s.linkAlive)
-            r.reasons << tr("no heartbeat from robot %1 for %2 s").arg(s.sysid).arg(std::max(3, int(s.lastHeard_s)));
+            r.reasons << silenceReason(s);
         return r;
     }
     if (!in.linkOpen) {
@@ -60,7 +68,7 @@ ReadinessReport evaluateReadiness(const ReadinessInputs& in)
         // Counting on (the snapshot comes every second): "for 3 s" stayed on through a
         // 100 s outage.
         r.state = ReadinessState::LinkLost;
-        r.reasons << tr("no heartbeat from robot %1 for %2 s").arg(s.sysid).arg(std::max(3, int(s.lastHeard_s)));
+        r.reasons << silenceReason(s);
         return r;
     }
     const auto mode = static_cast<MissionState>(s.missionState);

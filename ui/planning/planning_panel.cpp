@@ -1,4 +1,5 @@
 #include "parkbot/ui/planning/planning_panel.hpp"
+#include "parkbot/ui/local_number.hpp"
 
 #include "parkbot/core/error.hpp"
 #include "parkbot/geo/polygon_ops.hpp"
@@ -37,7 +38,8 @@ using parkbot::planning::PlanReport;
 
 namespace {
 
-QString num(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
+// Numbers as every panel writes them (ui::decimal: the locale's decimal mark, never grouped).
+QString num(double v, int decimals) { return decimal(v, decimals); }
 
 QString duration(double seconds)
 {
