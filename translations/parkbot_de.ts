@@ -867,6 +867,14 @@
         <source>RTK corrections: %1</source>
         <translation>RTK-Korrekturen: %1</translation>
     </message>
+    <message>
+        <source>The planner&apos;s parameters changed after the upload: upload the field again.</source>
+        <translation>Die Parameter des Planers haben sich nach dem Hochladen geändert: Feld erneut hochladen.</translation>
+    </message>
+    <message>
+        <source>The field changed after the upload: upload it again.</source>
+        <translation>Das Feld hat sich nach dem Hochladen geändert: erneut hochladen.</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -2217,26 +2225,22 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     </message>
 </context>
 <context>
-    <name>parkbot::ui::planning::PlanningPanel</name>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
-        <source>Grid cells</source>
-        <translation>Gitterzellen</translation>
-    </message>
-    <message>
-        <source>Unreachable cells</source>
-        <translation>Unerreichbare Zellen</translation>
-    </message>
+    <name>parkbot::ui::planning::PlannerParamsForm</name>
     <message>
         <source>Parameters</source>
         <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Upload sends these values to the robot, which plans with them (not with the start point: the robot starts at the default start).</source>
+        <translation>Hochladen sendet diese Werte an den Roboter, der mit ihnen plant (nicht den Startpunkt: der Roboter beginnt am Standardstart).</translation>
+    </message>
+    <message>
+        <source>R&amp;obot&apos;s values</source>
+        <translation>R&amp;oboterwerte</translation>
+    </message>
+    <message>
+        <source>Put back the mission&apos;s values: the lanes, clearance and speed the robot is made for</source>
+        <translation>Die Werte der Mission wiederherstellen: Bahnen, Abstand und Geschwindigkeit, für die der Roboter gebaut ist</translation>
     </message>
     <message>
         <source> m</source>
@@ -2343,6 +2347,29 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>&amp;Wendezeit:</translation>
     </message>
     <message>
+        <source>%1 m (cell + 2 × clearance)</source>
+        <translation>%1 m (Zelle + 2 × Sicherheitsabstand)</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::planning::PlanningPanel</name>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Grid cells</source>
+        <translation>Gitterzellen</translation>
+    </message>
+    <message>
+        <source>Unreachable cells</source>
+        <translation>Unerreichbare Zellen</translation>
+    </message>
+    <message>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
@@ -2365,10 +2392,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Result</source>
         <translation>Ergebnis</translation>
-    </message>
-    <message>
-        <source>Plan digest: the same field and parameters give the same digest on station and robot</source>
-        <translation>Plan-Prüfsumme: dasselbe Feld und dieselben Parameter ergeben auf Station und Roboter dieselbe Prüfsumme</translation>
     </message>
     <message>
         <source>Coverage:</source>
@@ -2437,10 +2460,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>A %1 m grid over this field would have about %2 million cells, more than the limit of %3 million: choose a larger cell.</source>
         <translation>Ein %1-m-Gitter über diesem Feld hätte etwa %2 Millionen Zellen, mehr als die Grenze von %3 Millionen: eine größere Zelle wählen.</translation>
-    </message>
-    <message>
-        <source>%1 m (cell + 2 × clearance)</source>
-        <translation>%1 m (Zelle + 2 × Sicherheitsabstand)</translation>
     </message>
     <message>
         <source>%1, %2 (picked on the map)</source>
@@ -2578,6 +2597,42 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
     <message>
         <source>Planning cancelled. The plan shown is the previous one and stale: press Plan to plan again.</source>
         <translation>Planung abgebrochen. Der gezeigte Plan ist der vorige und veraltet: Planen drücken, um neu zu planen.</translation>
+    </message>
+    <message>
+        <source>Plan digest: `parkbot plan` on the same field with the same parameters gives the same digest</source>
+        <translation>Plan-Prüfsumme: `parkbot plan` ergibt für dasselbe Feld mit denselben Parametern dieselbe Prüfsumme</translation>
+    </message>
+    <message>
+        <source>The plan the robot makes of the field and parameters Upload sends it (not the start point); Upload checks that the robot&apos;s digest is this one</source>
+        <translation>Der Plan, den der Roboter aus dem hochgeladenen Feld und den Parametern erstellt (ohne Startpunkt); Hochladen prüft, dass seine Prüfsumme diese ist</translation>
+    </message>
+    <message>
+        <source>Robot&apos;s plan:</source>
+        <translation>Plan des Roboters:</translation>
+    </message>
+    <message>
+        <source>This plan: Upload asks the robot to agree to its digest</source>
+        <translation>Dieser Plan: Hochladen verlangt vom Roboter dieselbe Prüfsumme</translation>
+    </message>
+    <message>
+        <source>The robot is not sent the start point picked here.</source>
+        <translation>Der hier gewählte Startpunkt wird dem Roboter nicht gesendet.</translation>
+    </message>
+    <message>
+        <source>The same cells and turns as this plan, another tour (%1).</source>
+        <translation>Dieselben Zellen und Wenden wie dieser Plan, eine andere Tour (%1).</translation>
+    </message>
+    <message>
+        <source>DIFFERS from this plan: %1.</source>
+        <translation>WEICHT von diesem Plan AB: %1.</translation>
+    </message>
+    <message>
+        <source>⚠ Longer than %1 hours of driving: split the field into parts the robot can cover in a day.</source>
+        <translation>⚠ Länger als %1 Stunden Fahrt: das Feld in Teile aufteilen, die der Roboter an einem Tag abdeckt.</translation>
+    </message>
+    <message>
+        <source>free cells %1, turns %2, %3 m, digest %4</source>
+        <translation>freie Zellen %1, Wenden %2, %3 m, Prüfsumme %4</translation>
     </message>
 </context>
 <context>

@@ -867,6 +867,14 @@
         <source>RTK corrections: %1</source>
         <translation>Correcciones RTK: %1</translation>
     </message>
+    <message>
+        <source>The planner&apos;s parameters changed after the upload: upload the field again.</source>
+        <translation>Los parámetros del planificador cambiaron tras la carga: vuelva a cargar el campo.</translation>
+    </message>
+    <message>
+        <source>The field changed after the upload: upload it again.</source>
+        <translation>El campo cambió tras la carga: vuelva a cargarlo.</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationReview</name>
@@ -2217,26 +2225,22 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     </message>
 </context>
 <context>
-    <name>parkbot::ui::planning::PlanningPanel</name>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
-        <source>Grid cells</source>
-        <translation>Celdas de la cuadrícula</translation>
-    </message>
-    <message>
-        <source>Unreachable cells</source>
-        <translation>Celdas inalcanzables</translation>
-    </message>
+    <name>parkbot::ui::planning::PlannerParamsForm</name>
     <message>
         <source>Parameters</source>
         <translation>Parámetros</translation>
+    </message>
+    <message>
+        <source>Upload sends these values to the robot, which plans with them (not with the start point: the robot starts at the default start).</source>
+        <translation>Cargar envía estos valores al robot, que planifica con ellos (no el punto de inicio: el robot empieza en el inicio predeterminado).</translation>
+    </message>
+    <message>
+        <source>R&amp;obot&apos;s values</source>
+        <translation>Valores del r&amp;obot</translation>
+    </message>
+    <message>
+        <source>Put back the mission&apos;s values: the lanes, clearance and speed the robot is made for</source>
+        <translation>Restaurar los valores de la misión: las pasadas, la holgura y la velocidad para las que está hecho el robot</translation>
     </message>
     <message>
         <source> m</source>
@@ -2343,6 +2347,29 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>Tiempo de &amp;giro:</translation>
     </message>
     <message>
+        <source>%1 m (cell + 2 × clearance)</source>
+        <translation>%1 m (celda + 2 × holgura)</translation>
+    </message>
+</context>
+<context>
+    <name>parkbot::ui::planning::PlanningPanel</name>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Grid cells</source>
+        <translation>Celdas de la cuadrícula</translation>
+    </message>
+    <message>
+        <source>Unreachable cells</source>
+        <translation>Celdas inalcanzables</translation>
+    </message>
+    <message>
         <source>&amp;Plan</source>
         <translation>&amp;Planificar</translation>
     </message>
@@ -2365,10 +2392,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Result</source>
         <translation>Resultado</translation>
-    </message>
-    <message>
-        <source>Plan digest: the same field and parameters give the same digest on station and robot</source>
-        <translation>Resumen (digest) del plan: el mismo campo y los mismos parámetros dan el mismo resumen en la estación y en el robot</translation>
     </message>
     <message>
         <source>Coverage:</source>
@@ -2437,10 +2460,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>A %1 m grid over this field would have about %2 million cells, more than the limit of %3 million: choose a larger cell.</source>
         <translation>Una cuadrícula de %1 m sobre este campo tendría unos %2 millones de celdas, más que el límite de %3 millones: elija una celda mayor.</translation>
-    </message>
-    <message>
-        <source>%1 m (cell + 2 × clearance)</source>
-        <translation>%1 m (celda + 2 × holgura)</translation>
     </message>
     <message>
         <source>%1, %2 (picked on the map)</source>
@@ -2578,6 +2597,42 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
     <message>
         <source>Planning cancelled. The plan shown is the previous one and stale: press Plan to plan again.</source>
         <translation>Planificación cancelada. El plan mostrado es el anterior y está obsoleto: pulse Planificar para volver a planificar.</translation>
+    </message>
+    <message>
+        <source>Plan digest: `parkbot plan` on the same field with the same parameters gives the same digest</source>
+        <translation>Resumen del plan: `parkbot plan` sobre el mismo campo con los mismos parámetros da el mismo resumen</translation>
+    </message>
+    <message>
+        <source>The plan the robot makes of the field and parameters Upload sends it (not the start point); Upload checks that the robot&apos;s digest is this one</source>
+        <translation>El plan que el robot hace del campo y los parámetros que Cargar le envía (sin el punto de inicio); Cargar comprueba que su resumen es este</translation>
+    </message>
+    <message>
+        <source>Robot&apos;s plan:</source>
+        <translation>Plan del robot:</translation>
+    </message>
+    <message>
+        <source>This plan: Upload asks the robot to agree to its digest</source>
+        <translation>Este plan: Cargar pide al robot el mismo resumen</translation>
+    </message>
+    <message>
+        <source>The robot is not sent the start point picked here.</source>
+        <translation>El punto de inicio elegido aquí no se envía al robot.</translation>
+    </message>
+    <message>
+        <source>The same cells and turns as this plan, another tour (%1).</source>
+        <translation>Las mismas celdas y giros que este plan, otro recorrido (%1).</translation>
+    </message>
+    <message>
+        <source>DIFFERS from this plan: %1.</source>
+        <translation>DIFIERE de este plan: %1.</translation>
+    </message>
+    <message>
+        <source>⚠ Longer than %1 hours of driving: split the field into parts the robot can cover in a day.</source>
+        <translation>⚠ Más de %1 horas de marcha: divida el campo en partes que el robot cubra en un día.</translation>
+    </message>
+    <message>
+        <source>free cells %1, turns %2, %3 m, digest %4</source>
+        <translation>celdas libres %1, giros %2, %3 m, resumen %4</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include "parkbot/comms/station/live_station.hpp"
 #include "station_review.hpp"
 
+#include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/core/error.hpp"
 #include "parkbot/records/database.hpp"
 #include "parkbot/records/field_library.hpp"
@@ -93,6 +94,19 @@ void Station::report(int severity, const QString& text)
     emit stationEvent(severity, text);
 }
 
+namespace {
+
+// The planning desk starts at the mission's values: its lanes and clearance, and the speed the
+// robot drives at the default camera rate for the time estimate.
+planning::PlannerParams missionDeskParams()
+{
+    planning::PlannerParams p = autonomy::defaultMissionPlanner();
+    p.speed_mps = autonomy::missionSpeedFor_mps(autonomy::kDefaultCameraRate_hz);
+    return p;
+}
+
+} // namespace
+
 void Station::buildPart1()
 {
     ui::map::MapView* map = window_->mapView();
@@ -100,6 +114,7 @@ void Station::buildPart1()
     problems_ = new ui::tools::ProblemsPanel(editor_);
     planning_ = new ui::planning::PlanningPanel;
     planning_->attachMap(map);
+    planning_->setRobotDefaults(missionDeskParams());
     messages_ = new ui::livemap::MessagesPanel;
 
     window_->addPanel(problems_, tr("Field check"), Qt::LeftDockWidgetArea, QStringLiteral("dockProblems"));
@@ -131,6 +146,11 @@ void Station::buildPart1()
     connect(planning_, &ui::planning::PlanningPanel::planFailed, this, [this](const QString& t) { report(kError, tr("Planning failed: %1").arg(t)); });
 
     live_ = new StationLive(*window_, *messages_, this);
+    // What the desk plans is what Upload sends: the robot is given the desk's parameters.
+    connect(planning_, &ui::planning::PlanningPanel::paramsChanged, this, [this] {
+        if (std::optional<Field> f = plannableField())
+            sendFieldToRobot(f);
+    });
     connect(live_, &StationLive::openFieldRequested, this, &Station::openField);
     connect(live_, &StationLive::recordedBoundary, this, &Station::openRecordedRing);
 
@@ -210,13 +230,8 @@ void Station::fieldValidityChanged()
         discardPlanOnOpen_ = false;
         planning_->discardPlan();
     }
-    if (std::optional<Field> f = editor_->validField()) {
-        // A drawn or edited field (saved or not) is planned as its GeoJSON reads back, so saving
-        // it does not change the plan, nor make it differ from `parkbot plan` on the file; one
-        // opened and untouched is the file's own already.
-        if (!editor_->isAsOpened())
-            f = ui::models::FieldFiles::asSavedGeoJson(*f);
-        live_->setField(f);
+    if (std::optional<Field> f = plannableField()) {
+        sendFieldToRobot(f);
         planning_->setField(std::move(f));
         if (planOnValid_ && planning_->canPlan()) {
             planOnValid_ = false;
@@ -234,6 +249,22 @@ void Station::fieldValidityChanged()
     if (editor_->draft()->hasBoundary() && problems.empty())
         reason = tr("The field is not complete yet.");
     planning_->setFieldUnavailable(reason);
+}
+
+void Station::sendFieldToRobot(const std::optional<Field>& field)
+{
+    planning_->setRobotPlanReport(live_->setField(field, planning_->params()) ? live_->robotPlanReport() : std::nullopt);
+}
+
+std::optional<Field> Station::plannableField() const
+{
+    std::optional<Field> f = editor_->validField();
+    // A drawn or edited field (saved or not) is planned as its GeoJSON reads back, so saving it
+    // does not change the plan, nor make it differ from `parkbot plan` on the file; one opened
+    // and untouched is the file's own already.
+    if (f && !editor_->isAsOpened())
+        f = ui::models::FieldFiles::asSavedGeoJson(*f);
+    return f;
 }
 
 bool Station::openField(const QString& path)

@@ -4,6 +4,7 @@
 // sessions) and records (the database). main.cpp parses the command line into
 // StationOptions and runs a Station; the station's integration tests build one the same way.
 
+#include "parkbot/field/field.hpp"
 #include "parkbot/geo/point.hpp"
 
 #include <QList>
@@ -12,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace parkbot::records {
 class Database;
@@ -100,6 +102,10 @@ private:
     void saveFieldAs();
     void exportPlan(bool qgc);
     void fieldValidityChanged();
+    /// The editor's valid field as it is planned (a drawn one as its saved GeoJSON reads back).
+    std::optional<Field> plannableField() const;
+    /// The field and the desk's parameters to the live run; the desk shows the robot's plan.
+    void sendFieldToRobot(const std::optional<Field>& field);
     void openRecordedRing(const QList<parkbot::GeoPoint>& ring);
 
     StationOptions options_;

@@ -11,6 +11,7 @@
 #include "parkbot/comms/station/readiness.hpp"
 #include "parkbot/comms/station/robot_monitor.hpp"
 #include "parkbot/comms/station/run_controller.hpp"
+#include "parkbot/comms/vehicle/planner_parameters.hpp"
 #include "parkbot/comms/vehicle/rtcm_relay.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
 #include "parkbot/core/error.hpp"
@@ -439,27 +440,47 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
         rtkPanel_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0); // the panel shows it and hands it on (GGA)
 }
 
-void StationLive::setField(const std::optional<Field>& field)
+namespace {
+
+// What the robot would be sent: the field's GeoJSON and the PLAN_* values, as one text to compare.
+QString planKey(const QString& geojson, const planning::PlannerParams& params)
+{
+    QString key = geojson;
+    for (const auto& [name, value] : comms::vehicle::plannerParameterValues(params))
+        key += QStringLiteral("\n%1=%2").arg(QString::fromStdString(name)).arg(double(value), 0, 'g', 9);
+    return key;
+}
+
+} // namespace
+
+bool StationLive::setField(const std::optional<Field>& field, const planning::PlannerParams& params)
 {
     if (!field)
-        return;
+        return false;
     const comms::station::ReadinessState st = live_->readiness().report().state;
     if (st == comms::station::ReadinessState::Running || st == comms::station::ReadinessState::Paused)
-        return; // the robot runs the field it has; changes apply after the run
+        return false; // the robot runs the field it has; changes apply after the run
     const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field}));
-    if (geojson == fieldGeoJson_ && live_->run().hasField())
-        return;
-    if (geojson == refusedGeoJson_)
-        return; // said once (every edit reaches here twice: validity and problems)
+    const QString key = planKey(geojson, params);
+    if (key == planKey_ && live_->run().hasField())
+        return true;
+    if (key == refusedKey_)
+        return false; // said once (every edit reaches here twice: validity and problems)
+    const bool wasUploaded = live_->run().fieldUploaded();
     QString error;
-    if (!live_->setField(*field, autonomy::defaultMissionPlanner(), &error)) {
-        refusedGeoJson_ = geojson;
+    if (!live_->setField(*field, params, &error)) {
+        refusedKey_ = key;
         report(kWarning, tr("The robot cannot run this field: %1").arg(error));
-        return;
+        return false;
     }
-    refusedGeoJson_.clear();
+    if (wasUploaded)
+        report(kWarning, geojson == fieldGeoJson_ ? tr("The planner's parameters changed after the upload: upload the field again.")
+                                                 : tr("The field changed after the upload: upload it again."));
+    refusedKey_.clear();
     field_ = field;
     fieldGeoJson_ = geojson;
+    planKey_ = key;
+    params_ = params;
     if (const planning::CoveragePlan* plan = live_->run().stationPlan()) {
         try {
             coverage_->setGrid(plan->grid, field->frame());
@@ -467,6 +488,14 @@ void StationLive::setField(const std::optional<Field>& field)
             report(kWarning, QString::fromUtf8(e.what()));
         }
     }
+    return true;
+}
+
+std::optional<planning::PlanReport> StationLive::robotPlanReport() const
+{
+    if (const planning::CoveragePlan* plan = live_->run().stationPlan())
+        return plan->report;
+    return std::nullopt;
 }
 
 bool StationLive::connectTo(const QString& url)
@@ -479,6 +508,7 @@ void StationLive::startDemo(const QString& fieldPath, double speedUp)
     comms::station::DemoOptions o;
     o.fieldPath = fieldPath;
     o.speedUp = speedUp;
+    o.params = params_; // the planning desk's, as an upload would send them
     demo_ = new comms::station::DemoController(live_->connection(), live_->run(), o, this);
     connect(demo_, &comms::station::DemoController::fieldLoaded, this, &StationLive::openFieldRequested);
     // Progress also goes to standard error (DESIGN.md §8: progress on stderr).

@@ -5,6 +5,7 @@
 // signing, the demo, and the trial's recording into the records database (TrialRecorder +
 // LinkRecorder on the link, so every frame is on disk before the GUI shows it).
 
+#include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/field/field.hpp"
 
 #include "parkbot/perception/decision_rule.hpp"
@@ -82,8 +83,12 @@ public:
     void openRecords(const QString& path);
     /// Signs the link with the key in this file (from --signing-key); false with *error.
     bool setSigningKeyFile(const QString& path, QString* error);
-    /// The field the robot will run (the editor's valid field); ignored during a run.
-    void setField(const std::optional<Field>& field);
+    /// The field the robot will run (the editor's valid field) and the planner parameters Upload
+    /// sends with it (the planning desk's); ignored during a run.
+    /// True when the run holds this field and these parameters now.
+    bool setField(const std::optional<Field>& field, const planning::PlannerParams& params);
+    /// The report of the plan the robot will be asked to agree to, if any.
+    std::optional<planning::PlanReport> robotPlanReport() const;
     bool connectTo(const QString& url);
     /// parkbot-station --demo: the simulated robot as a child process runs fieldPath by itself.
     void startDemo(const QString& fieldPath, double speedUp);
@@ -126,8 +131,10 @@ private:
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;
+    QString planKey_;   ///< field and parameters last given to the run (planKey in the .cpp)
+    planning::PlannerParams params_ = autonomy::defaultMissionPlanner();
     QSet<QString> sentLogged_; ///< commands pending whose sending is in the messages already
-    QString refusedGeoJson_;
+    QString refusedKey_; ///< a field and parameters the robot cannot run, said once
     QString lastRtkProblem_; ///< the caster's failure last reported (retries repeat it) ///< the field the robot's planner last refused (reported once)
     int missionState_ = -1;
     double lastPoseTime_s_ = -1;

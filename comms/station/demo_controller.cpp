@@ -80,14 +80,14 @@ void DemoController::start()
         return fail(tr("%1: %2").arg(options_.fieldPath, QString::fromUtf8(e.what())));
     }
     QString error;
-    if (!run_.setField(*field_, autonomy::defaultMissionPlanner(), &error))
+    if (!run_.setField(*field_, options_.params ? *options_.params : autonomy::defaultMissionPlanner(), &error))
         return fail(tr("cannot plan %1: %2").arg(options_.fieldPath, error));
     emit fieldLoaded(options_.fieldPath);
     speedUp_ = options_.speedUp > 0 ? options_.speedUp
                                      : suggestedSpeedUp(run_.stationPlan()->report.length_m, options_.trash, options_.targetWall_s);
 
     const quint16 port = link::UdpTransport::freeLoopbackPort();
-    if (!connection_.connectTo(QStringLiteral("udp://:%1").arg(port)))
+    if (!connection_.connectTo(QStringLiteral("udp://:%1").arg(port), ConnectionManager::Remember::No))
         return fail(tr("cannot listen on loopback port %1").arg(port));
 
     OnboardSimOptions sim;

@@ -4,6 +4,7 @@
 #include "parkbot/core/error.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace parkbot::comms::vehicle {
 
@@ -30,9 +31,23 @@ void addPolygon(std::vector<MissionItem>& out, const std::vector<GeoPoint>& ring
         it.param1 = static_cast<float>(ring.size());
         it.x = toDegE7(p.lat_deg);
         it.y = toDegE7(p.lon_deg);
+        it.param3 = static_cast<float>(p.lat_deg * 1e7 - it.x);
+        it.param4 = static_cast<float>(p.lon_deg * 1e7 - it.y);
         it.autocontinue = 1;
         out.push_back(it);
     }
+}
+
+// The vertex's degE7 position plus its sub-degE7 part (param3/param4); absent (0 or NaN from a
+// sender that does not fill them): the degE7 position alone.
+double vertexDegrees(std::int32_t degE7, float rest, const std::string& where, const char* param)
+{
+    if (std::isnan(rest))
+        return fromDegE7(degE7);
+    if (!(std::abs(rest) <= 0.5f))
+        throw Error(where + ": " + param + " " + std::to_string(rest) +
+                    " is not the vertex's position beyond degE7 (-0.5 to 0.5, in 1e-7 degrees)");
+    return (static_cast<double>(degE7) + static_cast<double>(rest)) * 1e-7;
 }
 
 } // namespace
@@ -77,7 +92,9 @@ FencePolygons itemsToFence(const std::vector<MissionItem>& items)
             if (items[k].command != first.command || items[k].param1 != countF)
                 throw Error("fence item " + std::to_string(k) + ": expected vertex " + std::to_string(k - i + 1) + " of "
                             + std::to_string(count) + " of the polygon starting at item " + std::to_string(i));
-            ring.push_back({fromDegE7(items[k].x), fromDegE7(items[k].y), 0.0});
+            const std::string itemWhere = "fence item " + std::to_string(k);
+            ring.push_back({vertexDegrees(items[k].x, items[k].param3, itemWhere, "param3 (latitude)"),
+                            vertexDegrees(items[k].y, items[k].param4, itemWhere, "param4 (longitude)"), 0.0});
         }
         if (first.command == cmd::kFencePolygonVertexInclusion) {
             if (haveInclusion)

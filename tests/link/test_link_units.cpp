@@ -8,6 +8,7 @@
 
 #include <QTest>
 
+#include <cmath>
 #include <random>
 
 using namespace parkbot::comms;
@@ -135,9 +136,21 @@ void TestLinkUnits::fenceItemsRandomised()
         const FencePolygons back = itemsToFence(items);
         QCOMPARE(back.inclusion.size(), f.inclusion.size());
         QCOMPARE(back.exclusions.size(), f.exclusions.size());
+        // With the sub-degE7 params: to ~1e-13 degrees (well under a micrometre).
         for (std::size_t i = 0; i < f.inclusion.size(); ++i) {
-            QVERIFY(std::abs(back.inclusion[i].lat_deg - f.inclusion[i].lat_deg) <= 0.5e-7);
-            QVERIFY(std::abs(back.inclusion[i].lon_deg - f.inclusion[i].lon_deg) <= 0.5e-7);
+            QVERIFY(std::abs(back.inclusion[i].lat_deg - f.inclusion[i].lat_deg) <= 1e-13);
+            QVERIFY(std::abs(back.inclusion[i].lon_deg - f.inclusion[i].lon_deg) <= 1e-13);
+        }
+        // A sender that leaves param3/param4 0 or NaN (generic MAVLink): the degE7 positions.
+        auto plain = items;
+        for (std::size_t i = 0; i < plain.size(); ++i) {
+            plain[i].param3 = i % 2 ? 0.0f : std::nanf("");
+            plain[i].param4 = i % 2 ? std::nanf("") : 0.0f;
+        }
+        const FencePolygons rounded = itemsToFence(plain);
+        for (std::size_t i = 0; i < f.inclusion.size(); ++i) {
+            QVERIFY(std::abs(rounded.inclusion[i].lat_deg - f.inclusion[i].lat_deg) <= 0.5e-7);
+            QVERIFY(std::abs(rounded.inclusion[i].lon_deg - f.inclusion[i].lon_deg) <= 0.5e-7);
         }
     }
 }
@@ -151,6 +164,7 @@ void TestLinkUnits::fenceItemErrorsSayWhere_data()
     QTest::newRow("truncated") << 2 << "only 2 items left";
     QTest::newRow("no inclusion") << 3 << "no inclusion polygon";
     QTest::newRow("two inclusions") << 4 << "a second inclusion polygon";
+    QTest::newRow("sub-degE7 out of range") << 5 << "fence item 2: param4 (longitude) 3.000000 is not the vertex's position beyond degE7";
 }
 
 void TestLinkUnits::fenceItemErrorsSayWhere()
@@ -170,6 +184,7 @@ void TestLinkUnits::fenceItemErrorsSayWhere()
         for (auto& it : items)
             it.command = cmd::kFencePolygonVertexInclusion;
         break;
+    case 5: items[2].param4 = 3.0f; break;
     }
     try {
         itemsToFence(items);

@@ -119,6 +119,7 @@ private slots:
     void resultsWrapAtDockWidth();
     void pathAsCoverageWhereLanesMerge();
     void magnifiedCellsOnTheirPixels();
+    void regressionAWeeksLongPlanSaysToSplitTheField();
 };
 
 void TestPlanningPanel::digestEqualsCli()
@@ -509,6 +510,29 @@ void TestPlanningPanel::magnifiedCellsOnTheirPixels()
     QCOMPARE(out.pixelColor(5 + 40 + 5, 7 + 10), QColor(200, 0, 0));
     QCOMPARE(out.pixelColor(5 + 80 + 10, 7 + 10), QColor(Qt::white));
     QCOMPARE(out.pixelColor(5 + 10, 7 + 60 + 10), QColor(Qt::white));
+}
+
+// A whole park planned at once read "2221 h 05 min" and nothing more: past a working day of
+// driving the estimate says to split the field.
+void TestPlanningPanel::regressionAWeeksLongPlanSaysToSplitTheField()
+{
+    Desk d;
+    d.open(loadShared(QStringLiteral("demo-park.geojson")));
+    QVERIFY(d.planByClick());
+    // The demo park at 0.5 m/s: 13.7 km and 773 turns, about 8.2 hours.
+    QVERIFY2(d.panel.plan()->report.estimated_time_s > 8 * 3600.0, qPrintable(QString::number(d.panel.plan()->report.estimated_time_s)));
+    const QString eta = d.child<QLabel>("etaValue")->text();
+    QVERIFY2(eta.contains(QLatin1String("Longer than 8 hours")) && eta.contains(QLatin1String("split the field")), qPrintable(eta));
+    // Twice as fast, within a day: no warning.
+    auto* speed = d.child<QDoubleSpinBox>("speedSpin");
+    speed->setFocus();
+    speed->selectAll();
+    QTest::keyClicks(speed, QStringLiteral("1.00"));
+    QTest::keyClick(speed, Qt::Key_Enter);
+    QCOMPARE(speed->value(), 1.0);
+    QVERIFY(d.planByClick());
+    QVERIFY(d.panel.plan()->report.estimated_time_s < 8 * 3600.0);
+    QVERIFY2(!d.child<QLabel>("etaValue")->text().contains(QLatin1String("split")), qPrintable(d.child<QLabel>("etaValue")->text()));
 }
 
 QTEST_MAIN(TestPlanningPanel)

@@ -84,6 +84,7 @@ private slots:
     void regressionQuitAsksBeforeLosingFieldEdits();
     void regressionRedoKeyRedoes();
     void regressionADrawnFieldPlansAsItsSavedFile();
+    void regressionUploadSendsWhatTheDeskPlanned();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -102,6 +103,13 @@ private:
         o.demo = true;
         o.demoSpeedUp = 20;
         return o;
+    }
+    /// `parkbot plan` options for the planning desk's cell and clearance (its other values are the CLI's defaults).
+    static QStringList cliPlanOptions(const station::Station& s)
+    {
+        const planning::PlannerParams p = s.planning()->params();
+        return {QStringLiteral("--cell"), QString::number(p.cell_m, 'g', 10), QStringLiteral("--clearance"),
+                QString::number(p.clearance_m, 'g', 10)};
     }
     /// The one trial an e-stopped demo recorded: its row (thresholds, outcome) and counts.
     static std::pair<records::TrialRow, records::TrialCounts> onlyTrial(const QString& dbPath)
@@ -154,7 +162,9 @@ void TestStationWindow::fieldFromCommandLineIsPlannedLikeTheCli()
     const QString digest = s.planning()->digest();
     QVERIFY(!digest.isEmpty());
 
-    const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), field, QStringLiteral("--json")}, 120000);
+    // The desk starts at the robot's mission values (0.27 m lanes), which `parkbot plan` is told.
+    QVERIFY(s.planning()->params().cell_m < 0.29);
+    const test::ProcessResult cli = test::runParkbot(QStringList{QStringLiteral("plan"), field, QStringLiteral("--json")} + cliPlanOptions(s), 120000);
     QCOMPARE(cli.exitCode, 0);
     const QJsonObject json = QJsonDocument::fromJson(cli.out).object();
     QCOMPARE(digest, json.value(QStringLiteral("digest")).toString());
@@ -406,7 +416,7 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("drawn.geojson"));
     QVERIFY(s.editor()->saveFile(path, FieldFormat::GeoJson));
-    const test::ProcessResult cli = test::runParkbot({QStringLiteral("plan"), path, QStringLiteral("--json")}, 120000);
+    const test::ProcessResult cli = test::runParkbot(QStringList{QStringLiteral("plan"), path, QStringLiteral("--json")} + cliPlanOptions(s), 120000);
     QCOMPARE(cli.exitCode, 0);
     QCOMPARE(drawn, QJsonDocument::fromJson(cli.out).object().value(QStringLiteral("digest")).toString());
     // Saved (no longer dirty, still drawn around the map's origin): planned again, the same.
@@ -431,6 +441,95 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
 
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
 // and bringing them back took seven ticks in View > Panels. One action restores the layout.
+namespace {
+
+/// Whether the robot's plan (of the field as the fence carries it, rounded to 1e-7 degrees, with
+/// its own origin: another digest) is the desk's: the same cells and tour, waypoints within 1 cm.
+QString robotPlanDiffers(const planning::CoveragePlan& desk, const planning::CoveragePlan& robot)
+{
+    if (desk.report.free_cells != robot.report.free_cells || desk.report.turns != robot.report.turns ||
+        desk.waypoints_geo.size() != robot.waypoints_geo.size())
+        return QStringLiteral("free cells %1/%2, turns %3/%4, waypoints %5/%6")
+            .arg(desk.report.free_cells).arg(robot.report.free_cells).arg(desk.report.turns).arg(robot.report.turns)
+            .arg(desk.waypoints_geo.size()).arg(robot.waypoints_geo.size());
+    for (std::size_t i = 0; i < desk.waypoints_geo.size(); ++i) {
+        const GeoPoint& a = desk.waypoints_geo[i];
+        const GeoPoint& b = robot.waypoints_geo[i];
+        const double north_m = (a.lat_deg - b.lat_deg) * 111320.0;
+        const double east_m = (a.lon_deg - b.lon_deg) * 111320.0 * std::cos(a.lat_deg * M_PI / 180.0);
+        if (std::hypot(north_m, east_m) > 0.01)
+            return QStringLiteral("waypoint %1 is %2 m apart").arg(i).arg(std::hypot(north_m, east_m));
+    }
+    return {};
+}
+
+} // namespace
+
+// The desk planned 0.30 m lanes while Upload sent the mission's 0.27 m and said nothing: the
+// robot ran another path than the one on the map. The desk starts at the robot's values now,
+// and Upload sends the desk's values: the robot's plan is the desk's.
+void TestStationWindow::regressionUploadSendsWhatTheDeskPlanned()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+    comms::station::RunController& run = s.live()->live().run();
+    QTRY_VERIFY(run.hasField());
+    const auto desk = [&s] { return s.planning()->params(); };
+    QVERIFY(std::abs(desk().cell_m - 0.27) < 1e-9);
+    QVERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
+    QTRY_VERIFY(s.planning()->canPlan());
+    s.planning()->startPlanning();
+    QVERIFY(planned.wait(60000));
+    const QString atDefaults = run.stationDigest();
+    QVERIFY(run.stationPlan());
+    QString differs = robotPlanDiffers(*s.planning()->plan(), *run.stationPlan());
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
+    QVERIFY2(s.planning()->robotPlanText().startsWith(QStringLiteral("This plan")), qPrintable(s.planning()->robotPlanText()));
+    QCOMPARE(run.stationDigest(), s.planning()->digest());
+    auto* note = s.window()->findChild<QLabel*>(QStringLiteral("uploadNote"));
+    QVERIFY(note && note->isVisible());
+    QVERIFY2(note->text().contains(QStringLiteral("Upload sends")), qPrintable(note->text()));
+    auto* robotValues = s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton"));
+    QVERIFY(robotValues && !robotValues->isEnabled());
+
+    // The operator widens the lanes: the robot will be sent 0.32 m.
+    auto* cell = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("cellSpin"));
+    QVERIFY(cell);
+    cell->setFocus();
+    QTest::keyClick(cell, Qt::Key_Up);
+    QVERIFY(std::abs(desk().cell_m - 0.32) < 1e-9);
+    QTRY_VERIFY(std::abs(run.plannedParams().cell_m - 0.32) < 1e-6);
+    planned.clear();
+    QTRY_VERIFY(s.planning()->canPlan());
+    s.planning()->startPlanning();
+    QVERIFY(planned.wait(60000));
+    QVERIFY(run.stationDigest() != atDefaults);
+    differs = robotPlanDiffers(*s.planning()->plan(), *run.stationPlan());
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
+    QVERIFY2(s.planning()->robotPlanText().startsWith(QStringLiteral("This plan")), qPrintable(s.planning()->robotPlanText()));
+    QCOMPARE(run.stationDigest(), s.planning()->digest());
+
+    // "Robot's values" puts the mission's back, and the robot is sent them again.
+    QVERIFY(robotValues->isEnabled());
+    QTest::mouseClick(robotValues, Qt::LeftButton);
+    QVERIFY(std::abs(desk().cell_m - 0.27) < 1e-9);
+    QVERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
+    QCOMPARE(run.stationDigest(), atDefaults);
+    QVERIFY(!robotValues->isEnabled());
+
+    // A start picked on the desk is not sent: the panel says why the robot's tour is another.
+    s.planning()->setStartPoint(run.stationPlan()->waypoints_geo.at(run.stationPlan()->waypoints_geo.size() / 2));
+    planned.clear();
+    QTRY_VERIFY(s.planning()->canPlan());
+    s.planning()->startPlanning();
+    QVERIFY(planned.wait(60000));
+    QVERIFY(s.planning()->digest() != run.stationDigest());
+    QVERIFY2(s.planning()->robotPlanText().contains(QStringLiteral("not sent the start point")), qPrintable(s.planning()->robotPlanText()));
+}
+
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
 {
     station::Station s(options());
@@ -523,8 +622,8 @@ void TestStationWindow::regressionGermanNumbersFollowTheLocale()
         QVERIFY2(s.editor()->statsText().contains(QStringLiteral("44,4 m²")), qPrintable(s.editor()->statsText()));
         bool speedShown = false;
         for (const QDoubleSpinBox* box : s.window()->findChildren<QDoubleSpinBox*>())
-            if (box->suffix().contains(QStringLiteral("m/s")) && box->value() == 0.5)
-                speedShown = box->text().startsWith(QStringLiteral("0,50"));
+            if (box->objectName() == QLatin1String("speedSpin"))
+                speedShown = box->text().startsWith(QStringLiteral("0,40")); // the mission's 0.4 m/s
         QVERIFY(speedShown);
         QVERIFY2(ui::livemap::coverageProgressText(0.423, 12.4, 200).contains(QStringLiteral("42,3 %")),
                  qPrintable(ui::livemap::coverageProgressText(0.423, 12.4, 200)));

@@ -8,6 +8,7 @@ add_library(parkbot_ui_planning STATIC
   pick_start_tool.cpp
   plan_worker.cpp
   planning_panel.cpp
+  planner_params_form.cpp
   narrow_places.hpp
   ../include/parkbot/ui/planning/plan_scene.hpp
   ../include/parkbot/ui/planning/cell_raster_layer.hpp
@@ -15,6 +16,7 @@ add_library(parkbot_ui_planning STATIC
   ../include/parkbot/ui/planning/pick_start_tool.hpp
   ../include/parkbot/ui/planning/plan_worker.hpp
   ../include/parkbot/ui/planning/planning_panel.hpp
+  ../include/parkbot/ui/planning/planner_params_form.hpp
 )
 target_include_directories(parkbot_ui_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(parkbot_ui_planning PUBLIC parkbot_ui_map parkbot_core Qt6::Widgets)

@@ -9,10 +9,8 @@
 #include "parkbot/ui/planning/pick_start_tool.hpp"
 #include "parkbot/ui/planning/plan_layers.hpp"
 #include "parkbot/ui/planning/plan_worker.hpp"
+#include "parkbot/ui/planning/planner_params_form.hpp"
 
-#include <QCheckBox>
-#include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGraphicsScene>
@@ -41,27 +39,15 @@ namespace {
 // Numbers as every panel writes them (ui::decimal: the locale's decimal mark, never grouped).
 QString num(double v, int decimals) { return decimal(v, decimals); }
 
+// Beyond a working day of driving a plan is more than one mission.
+constexpr double kLongMission_s = 8 * 3600.0;
+
 QString duration(double seconds)
 {
     const auto total = static_cast<long long>(std::llround(seconds / 60.0));
     if (total < 60)
         return PlanningPanel::tr("%1 min").arg(total);
     return PlanningPanel::tr("%1 h %2 min").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0'));
-}
-
-QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, double step, int decimals, double value,
-                     const QString& suffix, const QString& tip)
-{
-    auto* s = new QDoubleSpinBox(parent);
-    s->setObjectName(QLatin1String(name));
-    s->setRange(lo, hi);
-    s->setSingleStep(step);
-    s->setDecimals(decimals);
-    s->setValue(value);
-    s->setSuffix(suffix);
-    s->setToolTip(tip);
-    s->setAccelerated(true);
-    return s;
 }
 
 QLabel* valueLabel(QWidget* parent, const char* name)
@@ -124,58 +110,8 @@ void PlanningPanel::buildUi()
     outer->addWidget(scroll);
     auto* top = new QVBoxLayout(content);
 
-    auto* paramsBox = new QGroupBox(tr("Parameters"), this);
-    auto* form = new QFormLayout(paramsBox);
-    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-    cellSpin_ = spin(paramsBox, "cellSpin", 0.06, 5.0, 0.05, 2, 0.3, tr(" m"),
-                     tr("Cell size = side of the camera's detection zone, metres (0.06 to 5)"));
-    form->addRow(tr("&Cell size:"), cellSpin_);
-    patternCombo_ = new QComboBox(paramsBox);
-    patternCombo_->setObjectName(QStringLiteral("patternCombo"));
-    patternCombo_->addItem(tr("Scan (straight lanes)"), QStringLiteral("scan"));
-    patternCombo_->addItem(tr("Spiral"), QStringLiteral("spiral"));
-    patternCombo_->setToolTip(tr("Scan: lanes along the lane direction, few turns. Spiral: Spiral-STC."));
-    form->addRow(tr("&Pattern:"), patternCombo_);
-    angleSpin_ = spin(paramsBox, "angleSpin", -180.0, 180.0, 5.0, 1, 0.0, tr(" °"),
-                      tr("Lane direction, degrees counter-clockwise from east (-180 to 180)"));
-    autoAngle_ = new QCheckBox(tr("&Auto"), paramsBox);
-    autoAngle_->setObjectName(QStringLiteral("autoAngleCheck"));
-    autoAngle_->setToolTip(tr("Try the boundary's edge directions and a sweep; keep the grid with most cells and fewest runs"));
-    auto* angleRow = new QHBoxLayout;
-    angleRow->addWidget(angleSpin_, 1);
-    angleRow->addWidget(autoAngle_);
-    // A label of our own for the row: addRow(QString, QLayout) has no buddy to give Alt+G to.
-    auto* angleLabel = new QLabel(tr("Lane an&gle:"), paramsBox);
-    angleLabel->setBuddy(angleSpin_);
-    form->addRow(angleLabel, angleRow);
-    clearanceSpin_ = spin(paramsBox, "clearanceSpin", 0.0, 2.0, 0.05, 2, parkbot::planning::kDefaultClearance_m, tr(" m"),
-                          tr("Extra distance kept from boundary and obstacles: half the robot's width minus half "
-                             "the detection zone, metres (0 to 2)"));
-    form->addRow(tr("C&learance:"), clearanceSpin_);
-    robotWidthLabel_ = new QLabel(paramsBox);
-    robotWidthLabel_->setObjectName(QStringLiteral("robotWidthLabel"));
-    form->addRow(tr("Robot width:"), robotWidthLabel_);
-    startLabel_ = new QLabel(paramsBox);
-    startLabel_->setObjectName(QStringLiteral("startLabel"));
-    startLabel_->setWordWrap(true);
-    pickStartButton_ = new QPushButton(tr("Pick on &map"), paramsBox);
-    pickStartButton_->setObjectName(QStringLiteral("pickStartButton"));
-    pickStartButton_->setToolTip(tr("Click the robot's position on the map; the tour starts and ends at the free cell nearest to it"));
-    clearStartButton_ = new QPushButton(tr("&Default"), paramsBox);
-    clearStartButton_->setObjectName(QStringLiteral("clearStartButton"));
-    clearStartButton_->setToolTip(tr("Start at the free cell nearest the first boundary vertex (largest connected part)"));
-    auto* startRow = new QHBoxLayout;
-    startRow->addWidget(pickStartButton_);
-    startRow->addWidget(clearStartButton_);
-    form->addRow(tr("Start:"), startLabel_);
-    form->addRow(QString(), startRow);
-    speedSpin_ = spin(paramsBox, "speedSpin", 0.05, 5.0, 0.05, 2, 0.5, tr(" m/s"),
-                      tr("Driving speed for the time estimate, m/s (0.05 to 5)"));
-    form->addRow(tr("&Speed:"), speedSpin_);
-    turnTimeSpin_ = spin(paramsBox, "turnTimeSpin", 0.0, 60.0, 0.5, 1, 3.0, tr(" s"),
-                         tr("Time per turn for the time estimate, seconds (0 to 60)"));
-    form->addRow(tr("&Turn time:"), turnTimeSpin_);
-    top->addWidget(paramsBox);
+    paramsForm_ = new PlannerParamsForm(this);
+    top->addWidget(paramsForm_);
 
     auto* runRow = new QHBoxLayout;
     planButton_ = new QPushButton(tr("&Plan"), this);
@@ -212,7 +148,7 @@ void PlanningPanel::buildUi()
     digest_ = new QLineEdit(resultsBox);
     digest_->setObjectName(QStringLiteral("digestEdit"));
     digest_->setReadOnly(true);
-    digest_->setToolTip(tr("Plan digest: the same field and parameters give the same digest on station and robot"));
+    digest_->setToolTip(tr("Plan digest: `parkbot plan` on the same field with the same parameters gives the same digest"));
     results->addRow(tr("Coverage:"), coverage_);
     results->addRow(tr("Area coverage:"), areaCoverage_);
     results->addRow(tr("Length:"), length_);
@@ -221,6 +157,13 @@ void PlanningPanel::buildUi()
     results->addRow(tr("Estimated time:"), eta_);
     results->addRow(tr("Digest:"), digest_);
     results->addRow(tr("Plan time:"), planTime_);
+    robotPlanLabel_ = valueLabel(resultsBox, "robotPlanValue");
+    robotPlanLabel_->setToolTip(tr("The plan the robot makes of the field and parameters Upload sends it (not the start "
+                                   "point); Upload checks that the robot's digest is this one"));
+    robotPlanCaption_ = new QLabel(tr("Robot's plan:"), resultsBox);
+    results->addRow(robotPlanCaption_, robotPlanLabel_);
+    robotPlanCaption_->setVisible(false);
+    robotPlanLabel_->setVisible(false);
     top->addWidget(resultsBox);
 
     auto* warnBox = new QGroupBox(tr("Warnings (click to show on the map)"), this);
@@ -243,14 +186,14 @@ void PlanningPanel::buildUi()
     exportRow->addWidget(exportQgc_);
     top->addLayout(exportRow);
 
-    for (QDoubleSpinBox* s : {cellSpin_, angleSpin_, clearanceSpin_, speedSpin_, turnTimeSpin_})
-        connect(s, &QDoubleSpinBox::valueChanged, this, &PlanningPanel::markStale);
-    connect(patternCombo_, &QComboBox::currentIndexChanged, this, &PlanningPanel::markStale);
-    connect(autoAngle_, &QCheckBox::toggled, this, &PlanningPanel::markStale);
+    connect(paramsForm_, &PlannerParamsForm::changed, this, [this] {
+        markStale();
+        emit paramsChanged();
+    });
     connect(planButton_, &QPushButton::clicked, this, &PlanningPanel::startPlanning);
     connect(cancelButton_, &QPushButton::clicked, this, &PlanningPanel::cancelPlanning);
-    connect(pickStartButton_, &QPushButton::clicked, this, &PlanningPanel::pickStart);
-    connect(clearStartButton_, &QPushButton::clicked, this, [this] { setStartPoint(std::nullopt); });
+    connect(paramsForm_->pickStartButton(), &QPushButton::clicked, this, &PlanningPanel::pickStart);
+    connect(paramsForm_->clearStartButton(), &QPushButton::clicked, this, [this] { setStartPoint(std::nullopt); });
     connect(warningsList_, &QListWidget::itemClicked, this, &PlanningPanel::onWarningClicked);
     connect(warningsList_, &QListWidget::itemActivated, this, &PlanningPanel::onWarningClicked);
     connect(exportGeoJson_, &QPushButton::clicked, this, [this] { exportWithDialog(false); });
@@ -275,7 +218,7 @@ void PlanningPanel::attachMap(map::MapView* view)
         // Only the pick button depends on the view. No updateControls(): it reports status,
         // and the view usually goes with the main window that would show it (a crash when
         // the station closed before it started).
-        pickStartButton_->setEnabled(false);
+        paramsForm_->pickStartButton()->setEnabled(false);
     });
     // A far-away origin: the same plan, drawn in the new frame (built off the GUI thread).
     connect(view, &map::MapView::originChanged, this, [this] {
@@ -288,18 +231,15 @@ void PlanningPanel::attachMap(map::MapView* view)
 
 PlannerParams PlanningPanel::params() const
 {
-    PlannerParams p;
-    p.cell_m = cellSpin_->value();
-    p.pattern = parkbot::planning::patternFromName(patternCombo_->currentData().toString().toStdString());
-    p.autoAngle = autoAngle_->isChecked();
-    p.angle_deg = angleSpin_->value();
-    p.clearance_m = clearanceSpin_->value();
-    p.speed_mps = speedSpin_->value();
-    p.turnTime_s = turnTimeSpin_->value();
+    PlannerParams p = paramsForm_->params();
     if (startGeo_ && field_)
         p.start = field_->frame().toLocal2(*startGeo_);
     return p;
 }
+
+void PlanningPanel::setParams(const PlannerParams& p) { paramsForm_->setParams(p); }
+
+void PlanningPanel::setRobotDefaults(const PlannerParams& p) { paramsForm_->setRobotDefaults(p); }
 
 bool PlanningPanel::isPlanning() const { return worker_->isBusy() && !sceneJob_; }
 
@@ -347,6 +287,7 @@ void PlanningPanel::discardPlan()
     status_->clear();
     if (hadPlan)
         emit planStale();
+    showRobotPlan();
     updateControls();
 }
 
@@ -365,6 +306,7 @@ void PlanningPanel::markStale()
         progress_->setValue(0); // a full bar beside a stale plan read as "planned"
         emit planStale();
     }
+    showRobotPlan();
     updateControls();
 }
 
@@ -385,15 +327,13 @@ void PlanningPanel::updateControls()
     planButton_->setEnabled(!busy && reason.isEmpty());
     planButton_->setToolTip(reason.isEmpty() ? tr("Plan the coverage path of the field (runs in the background)") : reason);
     cancelButton_->setEnabled(busy);
-    angleSpin_->setEnabled(!autoAngle_->isChecked());
     const bool havePlan = plan_ && plannedField_;
     exportGeoJson_->setEnabled(havePlan && !busy);
     exportQgc_->setEnabled(havePlan && !busy);
-    robotWidthLabel_->setText(tr("%1 m (cell + 2 × clearance)").arg(num(robotWidth_m(cellSpin_->value(), clearanceSpin_->value()), 2)));
-    startLabel_->setText(startGeo_ ? tr("%1, %2 (picked on the map)").arg(num(startGeo_->lat_deg, 7), num(startGeo_->lon_deg, 7))
-                                   : tr("Default (nearest the first boundary vertex)"));
-    pickStartButton_->setEnabled(view_ != nullptr && field_.has_value());
-    clearStartButton_->setEnabled(startGeo_.has_value());
+    paramsForm_->setStartText(startGeo_ ? tr("%1, %2 (picked on the map)").arg(num(startGeo_->lat_deg, 7), num(startGeo_->lon_deg, 7))
+                                        : tr("Default (nearest the first boundary vertex)"));
+    paramsForm_->pickStartButton()->setEnabled(view_ != nullptr && field_.has_value());
+    paramsForm_->clearStartButton()->setEnabled(startGeo_.has_value());
     if (busy)
         return;
     if (!reason.isEmpty()) {
@@ -470,13 +410,14 @@ void PlanningPanel::onFinished(std::shared_ptr<const PlanOutcome> outcome)
     showResults(*outcome);
     updateControls();
     setStatus(tr("Planned: %1 waypoints.").arg(plan_->report.waypoints), false);
+    showRobotPlan();
     emit planReady(*plan_);
 }
 
 void PlanningPanel::applyScene(const PlanScene& scene)
 {
     clearance_->setBand(scene.clearanceBand, scene.clearance_m);
-    const double cell = plan_ ? plan_->report.cell_m : cellSpin_->value();
+    const double cell = plan_ ? plan_->report.cell_m : paramsForm_->params().cell_m;
     cells_->setRaster(scene.cells, cell);
     unreachable_->setRaster(scene.unreachable, cell);
     warnings_->setWarnings(scene.warnings);
@@ -528,9 +469,52 @@ void PlanningPanel::showResults(const PlanOutcome& o)
     length_->setText(tr("%1 m").arg(num(r.length_m, 1)));
     lowerBound_->setText(tr("%1 m (length / bound %2)").arg(num(r.lower_bound_m, 1), num(r.lower_bound_m > 0 ? r.length_m / r.lower_bound_m : 0.0, 3)));
     turns_->setText(QLocale().toString(static_cast<qulonglong>(r.turns)));
-    eta_->setText(tr("%1 at %2 m/s, %3 s per turn").arg(duration(r.estimated_time_s), num(o.params.speed_mps, 2), num(o.params.turnTime_s, 1)));
+    QString eta = tr("%1 at %2 m/s, %3 s per turn").arg(duration(r.estimated_time_s), num(o.params.speed_mps, 2), num(o.params.turnTime_s, 1));
+    // A park planned whole can take weeks of driving ("2221 h 05 min" said nothing more).
+    if (r.estimated_time_s > kLongMission_s)
+        eta += QLatin1Char('\n') + tr("⚠ Longer than %1 hours of driving: split the field into parts the robot can cover in a day.")
+                                      .arg(static_cast<int>(kLongMission_s / 3600));
+    eta_->setText(eta);
     digest_->setText(QString::fromStdString(r.digest));
     planTime_->setText(tr("%1 ms planning, %2 ms in all (check and map)").arg(num(r.plan_ms, 0), num(o.planWall_ms + o.sceneWall_ms, 0)));
+}
+
+void PlanningPanel::setRobotPlanReport(std::optional<PlanReport> report)
+{
+    robotReport_ = std::move(report);
+    showRobotPlan();
+}
+
+QString PlanningPanel::robotPlanText() const { return robotPlanLabel_->isVisible() ? robotPlanLabel_->text() : QString(); }
+
+void PlanningPanel::showRobotPlan()
+{
+    robotPlanCaption_->setVisible(robotReport_.has_value());
+    robotPlanLabel_->setVisible(robotReport_.has_value());
+    if (!robotReport_)
+        return;
+    const PlanReport& r = *robotReport_;
+    const QString figures = tr("free cells %1, turns %2, %3 m, digest %4")
+                                .arg(QLocale().toString(static_cast<qulonglong>(r.free_cells)),
+                                     QLocale().toString(static_cast<qulonglong>(r.turns)), num(r.length_m, 1),
+                                     QString::fromStdString(r.digest));
+    if (!plan_ || stale_) {
+        robotPlanLabel_->setText(figures);
+        return;
+    }
+    const PlanReport& d = plan_->report;
+    if (d.digest == r.digest) {
+        robotPlanLabel_->setText(tr("This plan: Upload asks the robot to agree to its digest"));
+        return;
+    }
+    const bool sameCells = d.free_cells == r.free_cells && d.covered_cells == r.covered_cells && d.turns == r.turns &&
+                           std::abs(d.length_m - r.length_m) < 0.01;
+    // The start is not sent (the robot starts at the default start); otherwise the parameters'
+    // float32 trip is the only other difference.
+    const QString why = startGeo_ ? tr("The robot is not sent the start point picked here.") : QString();
+    robotPlanLabel_->setText((sameCells ? tr("The same cells and turns as this plan, another tour (%1).").arg(figures)
+                                        : tr("DIFFERS from this plan: %1.").arg(figures)) +
+                             (why.isEmpty() ? QString() : QLatin1Char(' ') + why));
 }
 
 void PlanningPanel::onWarningClicked(QListWidgetItem* item)

@@ -7,11 +7,13 @@
 
 #include "parkbot/comms/station/onboard_process.hpp"
 #include "parkbot/field/field.hpp"
+#include "parkbot/planning/coverage_planner.hpp"
 
 #include <QObject>
 #include <QString>
 
 #include <memory>
+#include <optional>
 
 namespace parkbot::comms::station {
 
@@ -26,6 +28,8 @@ struct DemoOptions {
     std::uint64_t seed = 1;
     double truthRate_Hz = 0;    ///< live simulation truth (tests, benchmarks)
     QString onboardExecutable;  ///< empty: OnboardProcess::findOnboardExecutable()
+    /// The planner parameters uploaded with the field; empty: autonomy::defaultMissionPlanner().
+    std::optional<planning::PlannerParams> params;
 };
 
 /// The default demo field (the paper's trial field).

@@ -1,9 +1,9 @@
 #pragma once
 // A field as the MAVLink fence that carries it to the robot (DESIGN.md §4: one inclusion
 // polygon, the boundary, and one exclusion polygon per obstacle), and back. The fence holds
-// WGS84 degE7 (about 1 cm), so the robot's field is the station's field rounded to that grid
-// and with the origin the rounded vertices give; the station plans on fieldAsTheRobotSeesIt()
-// so both sides plan the very same field and their plan digests can agree.
+// WGS84 degE7 plus the rest in float params (mission_items.hpp), so the robot's field is the
+// station's to far below a millimetre, not to ~1 cm; the station still plans on
+// fieldAsTheRobotSeesIt() so both sides plan the very same field and their digests agree.
 
 #include "parkbot/comms/vehicle/mission_items.hpp"
 #include "parkbot/field/field.hpp"

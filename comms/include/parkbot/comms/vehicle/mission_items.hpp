@@ -4,7 +4,11 @@
 // and any number of exclusion polygons (obstacles), as MAV_CMD_NAV_FENCE_POLYGON_VERTEX_
 // INCLUSION / _EXCLUSION items; each vertex item carries its polygon's vertex count in
 // param1, consecutive items with the same command form one polygon (MAVLink's rule).
-// Positions are WGS84 degE7 in x/y (MAV_FRAME_GLOBAL_INT).
+// Positions are WGS84 degE7 in x/y (MAV_FRAME_GLOBAL_INT). A fence vertex also carries what
+// degE7 rounds away, in param3 (latitude) and param4 (longitude; both reserved in MAVLink's
+// fence commands), in 1e-7 degrees (-0.5 to 0.5): rounded to ~1 cm the field moved cells
+// along its edges, so the robot's plan was not the one the station showed. Items from a
+// sender that leaves them 0 or NaN read as their degE7 positions.
 
 #include "parkbot/comms/mavlink/messages_common.hpp"
 #include "parkbot/geo/point.hpp"

@@ -21,9 +21,6 @@
 #include <memory>
 #include <optional>
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -43,6 +40,7 @@ class ClearanceLayer;
 class PickStartTool;
 class PlanPathLayer;
 class PlanWorker;
+class PlannerParamsForm;
 class WarningsLayer;
 struct PlanOutcome;
 struct PlanScene;
@@ -59,6 +57,11 @@ public:
 
     /// The parameters as set in the panel (start in the field's frame when set).
     parkbot::planning::PlannerParams params() const;
+    /// Sets the values the parameters box shows (not the start point).
+    void setParams(const parkbot::planning::PlannerParams& p);
+    /// The robot's mission values (PlannerParamsForm::setRobotDefaults): set, and said to be
+    /// what Upload sends.
+    void setRobotDefaults(const parkbot::planning::PlannerParams& p);
     const std::optional<Field>& field() const { return field_; }
     /// The last finished plan (may be stale), or null.
     std::shared_ptr<const parkbot::planning::CoveragePlan> plan() const { return plan_; }
@@ -81,6 +84,12 @@ public:
     PickStartTool* pickStartTool() const { return pickTool_; }
     PlanWorker* worker() const { return worker_; }
 
+    /// The plan the robot will be asked to agree to (the station's plan of the field as the fence
+    /// carries it, with the parameters Upload sends), or none: shown beside this plan's results
+    /// ("Robot's plan"), saying whether its cells and turns are this plan's.
+    void setRobotPlanReport(std::optional<parkbot::planning::PlanReport> report);
+    QString robotPlanText() const;
+
     /// Writes the last plan; false with *error set (also shown in the panel) on failure.
     bool exportGeoJson(const QString& path, QString* error = nullptr);
     bool exportQgcPlan(const QString& path, QString* error = nullptr);
@@ -101,6 +110,8 @@ public slots:
 signals:
     void planReady(const parkbot::planning::CoveragePlan& plan);
     void planStale();
+    /// A parameter changed (the start point is not one: the robot is not sent it).
+    void paramsChanged();
     void planFailed(const QString& message);
     void planCancelled();
     void showOnMap(const QRectF& sceneRect);
@@ -118,6 +129,7 @@ private:
     void onStartPicked(const parkbot::GeoPoint& geo);
     void endPicking();
     void setStatus(const QString& text, bool problem);
+    void showRobotPlan();
     void exportWithDialog(bool qgc);
 
     std::optional<Field> field_;
@@ -141,17 +153,10 @@ private:
     WarningsLayer* warnings_ = nullptr;
     PlanPathLayer* path_ = nullptr;
 
-    QDoubleSpinBox* cellSpin_ = nullptr;
-    QComboBox* patternCombo_ = nullptr;
-    QDoubleSpinBox* angleSpin_ = nullptr;
-    QCheckBox* autoAngle_ = nullptr;
-    QDoubleSpinBox* clearanceSpin_ = nullptr;
-    QLabel* robotWidthLabel_ = nullptr;
-    QLabel* startLabel_ = nullptr;
-    QPushButton* pickStartButton_ = nullptr;
-    QPushButton* clearStartButton_ = nullptr;
-    QDoubleSpinBox* speedSpin_ = nullptr;
-    QDoubleSpinBox* turnTimeSpin_ = nullptr;
+    PlannerParamsForm* paramsForm_ = nullptr;
+    std::optional<parkbot::planning::PlanReport> robotReport_;
+    QLabel* robotPlanLabel_ = nullptr; ///< the "Robot's plan" row's value
+    QLabel* robotPlanCaption_ = nullptr;
     QPushButton* planButton_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
     QProgressBar* progress_ = nullptr;
