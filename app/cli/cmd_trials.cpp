@@ -1,6 +1,6 @@
 // parkbot trials list [--db F] [--json]
 // parkbot trials show ID [--db F] [--json]
-// parkbot trials delete ID [--db F]
+// parkbot trials delete ID [--db F] [--yes]
 // parkbot trials note ID TEXT [--db F]
 // (export and import: cmd_trials_export.cpp). The records database of DESIGN.md §7.
 #include "cmd_trials.hpp"
@@ -16,6 +16,8 @@
 #include <QJsonDocument>
 #include <QStandardPaths>
 #include <QTextStream>
+
+#include <unistd.h>
 
 namespace parkbot::cli::trials {
 
@@ -225,12 +227,24 @@ int show(const QStringList& args)
     }
 }
 
+// What a trial is, in one line: which one a delete is about to remove (or removed).
+QString trialLine(records::TrialId id, const records::TrialRow& t, const records::TrialCounts& c)
+{
+    return QStringLiteral("trial %1 (%2, started %3, %4; %5 frames, %6 detections)")
+        .arg(id)
+        .arg(QString::fromStdString(t.fieldName), QString::fromStdString(t.startedUtc),
+             t.outcome.empty() ? QStringLiteral("recording") : QString::fromStdString(t.outcome))
+        .arg(c.frames)
+        .arg(c.detections);
+}
+
 int removeTrial(const QStringList& args)
 {
     const QString command = QStringLiteral("trials delete");
     QCommandLineParser parser;
     const QCommandLineOption db = databaseOption();
-    parser.addOptions({db});
+    const QCommandLineOption yes(QStringLiteral("yes"), QStringLiteral("Do not ask first (it asks only when its input is a terminal)."));
+    parser.addOptions({db, yes});
     parser.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("The trial to delete with all its rows."));
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
@@ -242,8 +256,21 @@ int removeTrial(const QStringList& args)
     if (!id)
         return fail(command, error, kExitUsage);
     try {
-        openStore(parser.value(db), StoreAccess::Write)->deleteTrial(id);
-        progress(QStringLiteral("trial %1 deleted").arg(id));
+        auto store = openStore(parser.value(db), StoreAccess::Write);
+        const std::optional<records::TrialRow> t = store->trial(id);
+        const QString what = t ? trialLine(id, *t, store->counts(id)) : QStringLiteral("trial %1").arg(id);
+        // A person at a terminal is asked (there is no undo); scripts and pipes are not.
+        if (t && !parser.isSet(yes) && ::isatty(STDIN_FILENO)) {
+            QTextStream err(stderr);
+            err << "Delete " << what << " and all its rows? There is no undo. [y/N] " << Qt::flush;
+            const QString answer = QTextStream(stdin).readLine().trimmed().toLower();
+            if (answer != QLatin1String("y") && answer != QLatin1String("yes")) {
+                progress(QStringLiteral("nothing deleted"));
+                return kExitOk;
+            }
+        }
+        store->deleteTrial(id);
+        progress(QStringLiteral("%1 deleted").arg(what));
         return kExitOk;
     } catch (const Error& e) {
         return fail(command, QString::fromUtf8(e.what()));

@@ -75,10 +75,11 @@ Database::Database(const std::string& path, ReadOnly)
     sqlite3_busy_timeout(db_, 5000);
     try {
         const int version = userVersion();
-        if (version != schemaVersion())
+        if (version < kOldestReadableSchema || version > schemaVersion())
             throw Error("records database " + path + ": schema version " + std::to_string(version) + ", this Parkbot reads "
-                        + std::to_string(schemaVersion()) + (version < schemaVersion() ? "; open it read-write once to migrate it"
-                                                                                      : "; open it with a newer Parkbot"));
+                        + std::to_string(kOldestReadableSchema) + " to " + std::to_string(schemaVersion())
+                        + (version < schemaVersion() ? "; open it read-write once to migrate it"
+                                                     : "; open it with a newer Parkbot"));
     } catch (...) {
         sqlite3_close(db_);
         db_ = nullptr;

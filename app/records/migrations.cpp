@@ -170,6 +170,16 @@ const std::vector<std::string>& migrationSteps()
         "  kind TEXT NOT NULL, lat_deg REAL, lon_deg REAL, collected INTEGER NOT NULL"
         ");"
         "CREATE INDEX ground_truth_items_trial ON ground_truth_items(trial_id);",
+        // 3 -> 4: a trial id is never issued twice. SQLite gives the next trial the largest id
+        // plus one, so deleting the newest trial gave its id to the next one, and notes, exports
+        // and reports that named it then named another trial. The trials table cannot become
+        // AUTOINCREMENT in place (every stream refers to its id), so the highest id issued is
+        // kept here and new trials take the next (ids deleted before this step are not known).
+        "CREATE TABLE trial_ids (last_issued INTEGER NOT NULL);"
+        "INSERT INTO trial_ids(last_issued) SELECT COALESCE(MAX(id), 0) FROM trials;"
+        "CREATE TRIGGER trial_ids_issued AFTER INSERT ON trials BEGIN"
+        "  UPDATE trial_ids SET last_issued = MAX(last_issued, NEW.id);"
+        "END;",
     };
     return steps;
 }

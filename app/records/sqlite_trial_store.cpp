@@ -138,9 +138,9 @@ TrialId SqliteTrialStore::beginTrial(const TrialHeader& h)
     requireWritable("begin a trial");
     const std::int64_t robot = robotId(h.robotName, h.robotSysid);
     sql::Statement s(db_->handle(),
-                     "INSERT INTO trials(started_utc, field_name, field_geojson, software_version, field_version_id, plan_id, "
+                     "INSERT INTO trials(id, started_utc, field_name, field_geojson, software_version, field_version_id, plan_id, "
                      "robot_id, operator, model_version, thresholds_json, recorder_host, recorder_pid) "
-                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+                     "VALUES ((SELECT last_issued + 1 FROM trial_ids), ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
     s.bind(1, h.startedUtc.empty() ? nowIsoUtc() : h.startedUtc).bind(2, h.fieldName).bind(3, h.fieldGeoJson);
     s.bind(4, h.softwareVersion);
     h.fieldVersionId ? s.bind(5, h.fieldVersionId) : s.bindNull(5);

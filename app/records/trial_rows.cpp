@@ -40,8 +40,9 @@ std::int64_t beginTrial(Database& db, const TrialStart& start)
 {
     // Schema v3: the recording process is noted, so a trial it is still running is not taken
     // for an interrupted one (SqliteTrialStore::recoverInterrupted).
-    Statement s = prepare(db, "INSERT INTO trials(started_utc, field_name, field_geojson, software_version, recorder_host, "
-                              "recorder_pid) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    // Schema v4: the id after the highest ever issued, not after the highest left (trial_ids).
+    Statement s = prepare(db, "INSERT INTO trials(id, started_utc, field_name, field_geojson, software_version, recorder_host, "
+                              "recorder_pid) VALUES ((SELECT last_issued + 1 FROM trial_ids), ?1, ?2, ?3, ?4, ?5, ?6)");
     bind(db, s.get(), 1, start.startedUtc);
     bind(db, s.get(), 2, start.fieldName);
     bind(db, s.get(), 3, start.fieldGeoJson);

@@ -23,7 +23,7 @@ ConnectionManager::ConnectionManager(QSettings* settings, QObject* parent)
 
 ConnectionManager::~ConnectionManager() { disconnectLink(); }
 
-bool ConnectionManager::connectTo(const QString& url)
+bool ConnectionManager::connectTo(const QString& url, Remember rememberIt)
 {
     std::unique_ptr<link::MavlinkLink> next;
     try {
@@ -47,7 +47,8 @@ bool ConnectionManager::connectTo(const QString& url)
     });
     link_->start();
     directory_->start();
-    remember(url_);
+    if (rememberIt == Remember::Yes)
+        remember(url_);
     emit opened(url_);
     return true;
 }

@@ -322,6 +322,23 @@ void TestRecordsExport::regressionReadingCommandsLeaveTheDatabaseAlone()
     QVERIFY(!QFileInfo::exists(copy + QStringLiteral("-wal")));
     QVERIFY(!QFileInfo::exists(copy + QStringLiteral("-shm")));
 
+    // A file of the schema before trial_ids (v3) is read as it is, not refused ("open it
+    // read-write once"), and stays v3: schema v4 made every existing database unreadable to
+    // `trials list` until the station had opened it.
+    const QString v3 = dir_.filePath(QStringLiteral("v3-copy.db"));
+    {
+        records::Database d(copy.toStdString());
+        d.exec("VACUUM INTO '" + v3.toStdString() + "'");
+    }
+    {
+        records::Database d(v3.toStdString());
+        d.exec("DROP TRIGGER trial_ids_issued; DROP TABLE trial_ids; PRAGMA user_version=3; PRAGMA journal_mode=DELETE;");
+    }
+    const QByteArray v3Before = fileHash(v3);
+    const auto listed = test::runParkbot({QStringLiteral("trials"), QStringLiteral("list"), QStringLiteral("--db"), v3});
+    QVERIFY2(listed.exitCode == 0, listed.err.constData());
+    QCOMPARE(fileHash(v3), v3Before);
+
     const QString empty = dir_.filePath(QStringLiteral("empty.db"));
     QFile f(empty);
     QVERIFY(f.open(QIODevice::WriteOnly));
@@ -394,8 +411,23 @@ void TestRecordsExport::badInputIsRefused()
     r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("import"), junk, QStringLiteral("--db"), db_});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("junk.tlog") && r.err.contains("no MAVLink frame"), r.err.constData());
+    // At a terminal (script(1) gives it one) delete asks first; "n" keeps the trial.
+    const QString deleteLine = QStringLiteral("%1 trials delete %2 --db %3")
+                                   .arg(test::binary(QStringLiteral("parkbot")), QString::number(trial_), db_);
+    QFile no(dir_.filePath(QStringLiteral("no.txt")));
+    QVERIFY(no.open(QIODevice::WriteOnly));
+    no.write("n\n");
+    no.close();
+    r = test::runProcess(QStringLiteral("script"), {QStringLiteral("-qec"), deleteLine, QStringLiteral("/dev/null")}, 60000, no.fileName());
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("There is no undo") && r.out.contains("nothing deleted"), r.out.constData());
+    r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("show"), QString::number(trial_), QStringLiteral("--db"), db_});
+    QCOMPARE(r.exitCode, 0);
+    // From a script or pipe it does not ask, and says what it deleted.
     r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("delete"), QString::number(trial_), QStringLiteral("--db"), db_});
     QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.err.contains(QStringLiteral("trial %1 (").arg(trial_).toUtf8()) && r.err.contains("frames") && r.err.contains("deleted"),
+             r.err.constData());
     r = test::runParkbot({QStringLiteral("trials"), QStringLiteral("delete"), QString::number(trial_), QStringLiteral("--db"), db_});
     QCOMPARE(r.exitCode, 1);
 }

@@ -83,6 +83,7 @@ private slots:
     void commandThenRunsOnceCommitted();
     void regressionStationTrialsGetTheSimulationsFigures();
     void regressionOperatorTruthIsTheTrialsTableIv();
+    void regressionADeletedTrialsIdIsNotGivenAgain();
 };
 
 void TestRecordsStore::migratesTodaysV1File()
@@ -93,7 +94,7 @@ void TestRecordsStore::migratesTodaysV1File()
     {
         SqliteTrialStore store(path);
         QCOMPARE(store.database().userVersion(), Database::schemaVersion());
-        QCOMPARE(Database::schemaVersion(), 3);
+        QCOMPARE(Database::schemaVersion(), 4);
         // The trial that never ended is found at the open and marked interrupted, its end its start (no rows).
         QCOMPARE(store.recoveredOnOpen(), std::vector<TrialId>{2});
         const auto first = store.trial(1);
@@ -414,6 +415,36 @@ void TestRecordsStore::listFiltersAndDelete()
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.deleteTrial(a));
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.setNote(a, "x"));
     QVERIFY_THROWS_EXCEPTION(parkbot::Error, store.setThresholds(a, "{}"));
+}
+
+// Deleting the newest trial gave its id to the next one (SQLite's largest id + 1): a note or an
+// export that named "trial 3" then named another trial. Ids are issued once now, also after a
+// reopen, and a file migrated from v1 continues after its highest id.
+void TestRecordsStore::regressionADeletedTrialsIdIsNotGivenAgain()
+{
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("ids.db").toStdString();
+    TrialId third = 0;
+    {
+        SqliteTrialStore store(path);
+        store.beginTrial({"2026-12-01T10:00:00.000Z", "north", "{}", 0, 0, "sim 1", 1, "", "", "", ""});
+        store.beginTrial({"2026-12-02T10:00:00.000Z", "north", "{}", 0, 0, "sim 1", 1, "", "", "", ""});
+        third = store.beginTrial({"2026-12-03T10:00:00.000Z", "north", "{}", 0, 0, "sim 1", 1, "", "", "", ""});
+        store.deleteTrial(third);
+        const TrialId next = store.beginTrial({"2026-12-04T10:00:00.000Z", "south", "{}", 0, 0, "sim 1", 1, "", "", "", ""});
+        QCOMPARE(next, third + 1);
+        store.deleteTrial(next);
+    }
+    {
+        SqliteTrialStore store(path);
+        QCOMPARE(store.beginTrial({"2026-12-05T10:00:00.000Z", "south", "{}", 0, 0, "sim 1", 1, "", "", "", ""}), third + 2);
+        QVERIFY(!store.trial(third));
+    }
+    const std::string v1 = dir.filePath("v1.db").toStdString();
+    writeV1File(v1);
+    SqliteTrialStore migrated(v1);
+    migrated.deleteTrial(2);
+    QCOMPARE(migrated.beginTrial({"2026-12-06T10:00:00.000Z", "lawn", "{}", 0, 0, "sim 1", 1, "", "", "", ""}), TrialId(3));
 }
 
 void TestRecordsStore::readerMidQueryDoesNotBlockTheWriter()

@@ -524,6 +524,9 @@ void TestStationLive::demoRunsAndRecordsItsTrial()
     // A speed-up that ends the paper field in about two minutes.
     qInfo("demo speed-up %.0f for a %.0f m path", demo.speedUp(), station.run().stationPlan()->report.length_m);
     QVERIFY(demo.speedUp() >= 5 && demo.speedUp() <= 30);
+    // Regression: the demo's loopback port (drawn afresh each run) became the Connection
+    // panel's first recent URL, where nothing listens the next time.
+    QVERIFY2(station.connection().recentUrls().isEmpty(), qPrintable(station.connection().recentUrls().join(QLatin1Char(' '))));
     QCOMPARE(started.count(), 1);
     const qint64 trial = started.first().at(0).toLongLong();
     QVERIFY(trial > 0);

@@ -34,6 +34,9 @@ public:
 
     /// The schema version this build writes.
     static int schemaVersion();
+    /// The oldest version a read-only open reads as it is: v4 only added `trial_ids`, which no
+    /// read uses, so `trials list` reads a v3 file without migrating it (it never writes).
+    static constexpr int kOldestReadableSchema = 3;
 
     sqlite3* handle() const { return db_; }
     bool readOnly() const { return readOnly_; }

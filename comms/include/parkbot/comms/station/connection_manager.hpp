@@ -26,8 +26,11 @@ public:
     explicit ConnectionManager(QSettings* settings = nullptr, QObject* parent = nullptr);
     ~ConnectionManager() override;
 
+    /// Whether a URL goes into the recent list: the demo's loopback port is drawn afresh each
+    /// time and became the Connection panel's first choice (a port nothing listens on later).
+    enum class Remember { Yes, No };
     /// Opens url (closing any previous link). A bad URL: false, problem() says what is wrong.
-    bool connectTo(const QString& url);
+    bool connectTo(const QString& url, Remember remember = Remember::Yes);
     void disconnectLink();
 
     bool isOpen() const { return link_ != nullptr; }
