@@ -266,6 +266,30 @@ void MainWindow::keepDockTabTitlesWhole()
     }
 }
 
+void MainWindow::fitOnScreen()
+{
+    const QScreen* shown = screen();
+    if (!shown)
+        return;
+    const QRect available = shown->availableGeometry();
+    const QRect frame = frameGeometry();
+    const QRect client = geometry();
+    const QMargins margins(client.left() - frame.left(), client.top() - frame.top(), frame.right() - client.right(),
+                           frame.bottom() - client.bottom());
+    QRect f(frame.topLeft(), frame.size().boundedTo(available.size()));
+    if (f.bottom() > available.bottom())
+        f.moveBottom(available.bottom());
+    if (f.right() > available.right())
+        f.moveRight(available.right());
+    if (f.top() < available.top())
+        f.moveTop(available.top());
+    if (f.left() < available.left())
+        f.moveLeft(available.left());
+    if (f == frame)
+        return;
+    setGeometry(f.marginsRemoved(margins));
+}
+
 void MainWindow::saveLayout()
 {
     QSettings settings;

@@ -463,9 +463,10 @@ bool Station::start(QString* error)
     window_->layout()->activate(); // its minimum from the docks as arranged, not as first added
     if (const QScreen* screen = window_->screen())
         window_->resize(window_->size().boundedTo(screen->availableGeometry().size()));
-    if (restored)
+    if (restored) {
         window_->show();
-    else
+        window_->fitOnScreen();
+    } else
         window_->showMaximized();
     if (options_.openReview)
         review_->openLatestTrial(); // no trial yet: the (empty) table

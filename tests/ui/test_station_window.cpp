@@ -85,6 +85,7 @@ private slots:
     void regressionRedoKeyRedoes();
     void regressionADrawnFieldPlansAsItsSavedFile();
     void regressionUploadSendsWhatTheDeskPlanned();
+    void regressionARestoredWindowIsWhollyOnTheScreen();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -528,6 +529,30 @@ void TestStationWindow::regressionUploadSendsWhatTheDeskPlanned()
     QVERIFY(planned.wait(60000));
     QVERIFY(s.planning()->digest() != run.stationDigest());
     QVERIFY2(s.planning()->robotPlanText().contains(QStringLiteral("not sent the start point")), qPrintable(s.planning()->robotPlanText()));
+}
+
+// Restored from the settings the window came back lower than it was saved (X11 without a window
+// manager: 20 px), its status bar below the screen's edge; any saved place partly off the screen
+// did the same. It is moved onto the screen now.
+void TestStationWindow::regressionARestoredWindowIsWhollyOnTheScreen()
+{
+    QRect available;
+    {
+        station::Station s(options());
+        QVERIFY(s.start());
+        QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+        QVERIFY(s.window()->screen());
+        available = s.window()->screen()->availableGeometry();
+        s.window()->setGeometry(available.translated(0, 100)); // its lower 100 px off the screen
+        QVERIFY(s.window()->close()); // saves the layout
+    }
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    const QRect g = s.window()->frameGeometry();
+    QVERIFY2(available.contains(g), qPrintable(QStringLiteral("%1,%2 %3x%4 on %5,%6 %7x%8")
+                                                   .arg(g.x()).arg(g.y()).arg(g.width()).arg(g.height())
+                                                   .arg(available.x()).arg(available.y()).arg(available.width()).arg(available.height())));
 }
 
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()

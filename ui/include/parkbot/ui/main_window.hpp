@@ -62,6 +62,10 @@ public:
     /// Without saved geometry (first start) the window takes the whole screen; returns
     /// whether there was a saved one.
     bool restoreLayout();
+    /// Moves (and if need be shrinks) the window, frame included, onto its screen's available
+    /// area: a restored geometry came back 20 px lower than saved under X11 without a window
+    /// manager (a black band above, the status bar below the edge), or was saved on a larger screen.
+    void fitOnScreen();
     /// Tabbed docks show their whole titles and scroll when they do not fit (Qt elides them to
     /// "S..." otherwise, which no one can read at a glance). Called after every arrangement.
     void keepDockTabTitlesWhole();
