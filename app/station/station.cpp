@@ -146,6 +146,7 @@ void Station::buildPart1()
     connect(planning_, &ui::planning::PlanningPanel::planFailed, this, [this](const QString& t) { report(kError, tr("Planning failed: %1").arg(t)); });
 
     live_ = new StationLive(*window_, *messages_, this);
+    connect(live_, &StationLive::robotPlanChanged, planning_, &ui::planning::PlanningPanel::setRobotPlanReport);
     // What the desk plans is what Upload sends: the robot is given the desk's parameters.
     connect(planning_, &ui::planning::PlanningPanel::paramsChanged, this, [this] {
         if (std::optional<Field> f = plannableField())

@@ -72,6 +72,19 @@ bool isMoving(int missionState)
     using mission::MissionState;
     return missionState == int(MissionState::Running) || missionState == int(MissionState::Picking);
 }
+
+/// A mission the robot may still be running: its state in the readiness line, or (the robot
+/// not heard) the last state it reported.
+bool missionUnderWay(int readinessState, int lastMissionState)
+{
+    using comms::station::ReadinessState;
+    using mission::MissionState;
+    if (readinessState == int(ReadinessState::Running) || readinessState == int(ReadinessState::Paused))
+        return true;
+    const bool unheard = readinessState == int(ReadinessState::LinkLost) || readinessState == int(ReadinessState::EStopNotDelivered);
+    return unheard && (isMoving(lastMissionState) || lastMissionState == int(MissionState::Paused) ||
+            lastMissionState == int(MissionState::Holding));
+}
 } // namespace
 
 StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& messages, QObject* parent)
@@ -187,6 +200,13 @@ void StationLive::buildPanels()
     // off the button would never send it.
     connect(estop, &QPushButton::pressed, &live_->run(), &comms::station::RunController::estop);
     connect(&live_->readiness(), &comms::station::Readiness::changed, readiness_, &ui::live::ReadinessBar::setReadiness);
+    connect(&live_->readiness(), &comms::station::Readiness::changed, this, [this](int state) {
+        if (!pending_ || missionUnderWay(state, missionState_))
+            return;
+        const PendingField p = *pending_;
+        const bool taken = setField(p.field, p.params);
+        emit robotPlanChanged(taken ? robotPlanReport() : std::nullopt);
+    });
     readiness_->setReadiness(int(live_->readiness().report().state), comms::station::readinessName(live_->readiness().report().state),
                              live_->readiness().report().reasons);
 
@@ -457,9 +477,13 @@ bool StationLive::setField(const std::optional<Field>& field, const planning::Pl
 {
     if (!field)
         return false;
-    const comms::station::ReadinessState st = live_->readiness().report().state;
-    if (st == comms::station::ReadinessState::Running || st == comms::station::ReadinessState::Paused)
-        return false; // the robot runs the field it has; changes apply after the run
+    if (missionUnderWay(int(live_->readiness().report().state), missionState_)) {
+        // The robot runs the field it has; this one is given to the run once it ends (before,
+        // it never was: an upload after the run sent the old field, and agreed).
+        pending_ = PendingField{*field, params};
+        return false;
+    }
+    pending_.reset();
     const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field}));
     const QString key = planKey(geojson, params);
     if (key == planKey_ && live_->run().hasField())

@@ -98,6 +98,9 @@ signals:
     void openFieldRequested(const QString& path);
     /// A ring recorded by driving, WGS84, to open in the editor as a new field.
     void recordedBoundary(const QList<parkbot::GeoPoint>& ring);
+    /// The run took a field given during the last run (setField), now that it ended: the
+    /// robot's plan, or none when the robot cannot run it.
+    void robotPlanChanged(const std::optional<parkbot::planning::PlanReport>& report);
 
 private:
     void buildPanels();
@@ -131,6 +134,11 @@ private:
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;
+    struct PendingField {
+        Field field;
+        planning::PlannerParams params;
+    };
+    std::optional<PendingField> pending_; ///< given during a run, for the run after it
     QString planKey_;   ///< field and parameters last given to the run (planKey in the .cpp)
     planning::PlannerParams params_ = autonomy::defaultMissionPlanner();
     QSet<QString> sentLogged_; ///< commands pending whose sending is in the messages already

@@ -86,6 +86,7 @@ private slots:
     void regressionADrawnFieldPlansAsItsSavedFile();
     void regressionUploadSendsWhatTheDeskPlanned();
     void regressionARestoredWindowIsWhollyOnTheScreen();
+    void regressionParametersChangedDuringARunReachTheNextUpload();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -553,6 +554,32 @@ void TestStationWindow::regressionARestoredWindowIsWhollyOnTheScreen()
     QVERIFY2(available.contains(g), qPrintable(QStringLiteral("%1,%2 %3x%4 on %5,%6 %7x%8")
                                                    .arg(g.x()).arg(g.y()).arg(g.width()).arg(g.height())
                                                    .arg(available.x()).arg(available.y()).arg(available.width()).arg(available.height())));
+}
+
+// A field or parameter changed during a run was dropped ("changes apply after the run" never
+// happened): the upload after the run sent the old field and its digest agreed. It is given to
+// the run when the mission ends (here: the demo e-stopped by F1).
+void TestStationWindow::regressionParametersChangedDuringARunReachTheNextUpload()
+{
+    const station::StationOptions o = demoOptions(QStringLiteral("pending.sqlite"));
+    station::Station s(o);
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    comms::station::LiveStation& live = s.live()->live();
+    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state == comms::station::ReadinessState::Running, 60000);
+    const QString running = live.run().stationDigest();
+    auto* cell = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("cellSpin"));
+    QVERIFY(cell);
+    cell->setFocus();
+    QTest::keyClick(cell, Qt::Key_Up); // 0.27 -> 0.32 m while the robot drives 0.27 m lanes
+    QCOMPARE(live.run().stationDigest(), running);
+    QVERIFY(s.planning()->robotPlanText().isEmpty()); // the robot's plan is not this one yet
+    QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
+    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state == comms::station::ReadinessState::EStopLatched, 15000);
+    QTRY_VERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
+    QVERIFY(live.run().stationDigest() != running);
+    QVERIFY(!live.run().fieldUploaded());
+    QVERIFY2(!s.planning()->robotPlanText().isEmpty(), "the desk does not show the robot's next plan");
 }
 
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
