@@ -464,6 +464,11 @@ bool Station::start(QString* error)
     window_->layout()->activate(); // its minimum from the docks as arranged, not as first added
     if (const QScreen* screen = window_->screen())
         window_->resize(window_->size().boundedTo(screen->availableGeometry().size()));
+    // Supervising (the demo, or a robot's link at start): the Status tab in front whatever the
+    // last session left there (the docs' live picture showed the planning desk).
+    if (restored && (options_.demo || !options_.linkUrl.isEmpty()))
+        if (auto* status = window_->findChild<QDockWidget*>(QStringLiteral("dockStatus")))
+            status->raise();
     if (restored) {
         window_->show();
         window_->fitOnScreen();

@@ -4,6 +4,7 @@
 #include "station.hpp"
 #include "station_live.hpp"
 
+#include "parkbot/comms/link/udp_transport.hpp"
 #include "parkbot/comms/station/demo_controller.hpp"
 #include "parkbot/comms/station/live_station.hpp"
 #include "parkbot/comms/station/readiness.hpp"
@@ -87,6 +88,7 @@ private slots:
     void regressionUploadSendsWhatTheDeskPlanned();
     void regressionARestoredWindowIsWhollyOnTheScreen();
     void regressionParametersChangedDuringARunReachTheNextUpload();
+    void regressionSupervisingShowsTheStatusTab();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -580,6 +582,32 @@ void TestStationWindow::regressionParametersChangedDuringARunReachTheNextUpload(
     QVERIFY(live.run().stationDigest() != running);
     QVERIFY(!live.run().fieldUploaded());
     QVERIFY2(!s.planning()->robotPlanText().isEmpty(), "the desk does not show the robot's next plan");
+}
+
+// The station opened on a robot's link (or the demo) kept whichever tab the last session left in
+// front: the docs' live picture showed the planning desk instead of the robot's status.
+void TestStationWindow::regressionSupervisingShowsTheStatusTab()
+{
+    {
+        station::Station s(options());
+        QVERIFY(s.start());
+        auto* planning = s.window()->findChild<QDockWidget*>(QStringLiteral("dockPlanning"));
+        QVERIFY(planning);
+        planning->raise();
+        QTRY_VERIFY(planning->isVisible());
+        QVERIFY(s.window()->close()); // saves the layout with the planning tab in front
+    }
+    station::StationOptions o = options();
+    o.linkUrl = QStringLiteral("udp://:%1").arg(comms::link::UdpTransport::freeLoopbackPort());
+    station::Station s(o);
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    auto* status = s.window()->findChild<QDockWidget*>(QStringLiteral("dockStatus"));
+    QVERIFY(status);
+    auto* planning = s.window()->findChild<QDockWidget*>(QStringLiteral("dockPlanning"));
+    QVERIFY2(s.window()->tabifiedDockWidgets(status).contains(planning), "status and planning are not tabs of one dock area");
+    QTRY_VERIFY(status->isVisible());
+    QVERIFY(planning->visibleRegion().isEmpty());
 }
 
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
