@@ -828,10 +828,6 @@
         <translation>hält</translation>
     </message>
     <message>
-        <source>The robot cannot run this field: %1</source>
-        <translation>Der Roboter kann dieses Feld nicht abfahren: %1</translation>
-    </message>
-    <message>
         <source>Demo: %1</source>
         <translation>Demo: %1</translation>
     </message>
@@ -874,6 +870,10 @@
     <message>
         <source>The field changed after the upload: upload it again.</source>
         <translation>Das Feld hat sich nach dem Hochladen geändert: erneut hochladen.</translation>
+    </message>
+    <message>
+        <source>The robot cannot plan this field with these parameters: %1</source>
+        <translation>Der Roboter kann dieses Feld mit diesen Parametern nicht planen: %1</translation>
     </message>
 </context>
 <context>

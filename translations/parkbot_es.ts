@@ -828,10 +828,6 @@
         <translation>en espera</translation>
     </message>
     <message>
-        <source>The robot cannot run this field: %1</source>
-        <translation>El robot no puede ejecutar este campo: %1</translation>
-    </message>
-    <message>
         <source>Demo: %1</source>
         <translation>Demo: %1</translation>
     </message>
@@ -874,6 +870,10 @@
     <message>
         <source>The field changed after the upload: upload it again.</source>
         <translation>El campo cambió tras la carga: vuelva a cargarlo.</translation>
+    </message>
+    <message>
+        <source>The robot cannot plan this field with these parameters: %1</source>
+        <translation>El robot no puede planificar este campo con estos parámetros: %1</translation>
     </message>
 </context>
 <context>

@@ -269,8 +269,8 @@ void MainWindow::keepDockTabTitlesWhole()
 void MainWindow::fitOnScreen()
 {
     const QScreen* shown = screen();
-    if (!shown)
-        return;
+    if (!shown || isMaximized() || isFullScreen())
+        return; // the window system places those itself; a geometry would undo them
     const QRect available = shown->availableGeometry();
     const QRect frame = frameGeometry();
     const QRect client = geometry();

@@ -187,12 +187,19 @@ const std::vector<std::string>& migrationSteps()
 void migrate(Database& db, int fromVersion)
 {
     const auto& steps = migrationSteps();
-    for (int v = fromVersion; v < static_cast<int>(steps.size()); ++v) {
+    const int last = static_cast<int>(steps.size());
+    for (int v = fromVersion; v < last;) {
         db.exec("BEGIN IMMEDIATE");
         try {
-            db.exec(steps[static_cast<std::size_t>(v)]);
-            db.exec("PRAGMA user_version=" + std::to_string(v + 1));
+            // Read again under the write lock: two processes opening an old file at once both
+            // saw its version, and the second ran the step again ("table ... already exists").
+            v = db.userVersion();
+            if (v < last) {
+                db.exec(steps[static_cast<std::size_t>(v)]);
+                db.exec("PRAGMA user_version=" + std::to_string(v + 1));
+            }
             db.exec("COMMIT");
+            ++v;
         } catch (...) {
             db.exec("ROLLBACK");
             throw;

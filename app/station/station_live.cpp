@@ -73,6 +73,13 @@ bool isMoving(int missionState)
     return missionState == int(MissionState::Running) || missionState == int(MissionState::Picking);
 }
 
+/// The robot's own state is a mission under way (running, picking, paused or holding).
+bool isOnMission(int missionState)
+{
+    using mission::MissionState;
+    return isMoving(missionState) || missionState == int(MissionState::Paused) || missionState == int(MissionState::Holding);
+}
+
 /// A mission the robot may still be running: its state in the readiness line, or (the robot
 /// not heard) the last state it reported.
 bool missionUnderWay(int readinessState, int lastMissionState)
@@ -82,8 +89,7 @@ bool missionUnderWay(int readinessState, int lastMissionState)
     if (readinessState == int(ReadinessState::Running) || readinessState == int(ReadinessState::Paused))
         return true;
     const bool unheard = readinessState == int(ReadinessState::LinkLost) || readinessState == int(ReadinessState::EStopNotDelivered);
-    return unheard && (isMoving(lastMissionState) || lastMissionState == int(MissionState::Paused) ||
-            lastMissionState == int(MissionState::Holding));
+    return unheard && isOnMission(lastMissionState);
 }
 } // namespace
 
@@ -200,12 +206,11 @@ void StationLive::buildPanels()
     // off the button would never send it.
     connect(estop, &QPushButton::pressed, &live_->run(), &comms::station::RunController::estop);
     connect(&live_->readiness(), &comms::station::Readiness::changed, readiness_, &ui::live::ReadinessBar::setReadiness);
-    connect(&live_->readiness(), &comms::station::Readiness::changed, this, [this](int state) {
-        if (!pending_ || missionUnderWay(state, missionState_))
-            return;
-        const PendingField p = *pending_;
-        const bool taken = setField(p.field, p.params);
-        emit robotPlanChanged(taken ? robotPlanReport() : std::nullopt);
+    connect(&live_->run(), &comms::station::RunController::fieldUploadedChanged, this, [this](bool uploaded) {
+        // An upload opens a new trial: its coverage starts afresh (a second run of the same
+        // field went on from the first one's).
+        if (uploaded && (coverageGridOwed_ || coverage_->coveredCells() > 0))
+            showPlannedGrid();
     });
     readiness_->setReadiness(int(live_->readiness().report().state), comms::station::readinessName(live_->readiness().report().state),
                              live_->readiness().report().reasons);
@@ -456,6 +461,14 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
     missionState_ = s.missionState;
     if (changed)
         showCoverage();
+    // A field given during the mission goes to the run once the robot, heard, says the mission
+    // is over (not on a disconnect or a lost link, when it may still be driving).
+    if (pending_ && !missionUnderWay(int(live_->readiness().report().state), missionState_) &&
+        !isOnMission(missionState_)) {
+        const PendingField p = *pending_;
+        const bool taken = setField(p.field, p.params);
+        emit robotPlanChanged(taken ? robotPlanReport() : std::nullopt);
+    }
     if (s.hasPose && s.fixType >= 2)
         rtkPanel_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0); // the panel shows it and hands it on (GGA)
 }
@@ -494,7 +507,7 @@ bool StationLive::setField(const std::optional<Field>& field, const planning::Pl
     QString error;
     if (!live_->setField(*field, params, &error)) {
         refusedKey_ = key;
-        report(kWarning, tr("The robot cannot run this field: %1").arg(error));
+        report(kWarning, tr("The robot cannot plan this field with these parameters: %1").arg(error));
         return false;
     }
     if (wasUploaded)
@@ -505,14 +518,25 @@ bool StationLive::setField(const std::optional<Field>& field, const planning::Pl
     fieldGeoJson_ = geojson;
     planKey_ = key;
     params_ = params;
-    if (const planning::CoveragePlan* plan = live_->run().stationPlan()) {
+    // The map keeps a finished run's coverage until the next upload (a change after an e-stop
+    // or Done emptied it just when the operator looks at what was covered).
+    if (coverage_->coveredCells() > 0)
+        coverageGridOwed_ = true;
+    else
+        showPlannedGrid();
+    return true;
+}
+
+void StationLive::showPlannedGrid()
+{
+    coverageGridOwed_ = false;
+    if (const planning::CoveragePlan* plan = live_->run().stationPlan(); plan && field_) {
         try {
-            coverage_->setGrid(plan->grid, field->frame());
+            coverage_->setGrid(plan->grid, field_->frame());
         } catch (const Error& e) {
             report(kWarning, QString::fromUtf8(e.what()));
         }
     }
-    return true;
 }
 
 std::optional<planning::PlanReport> StationLive::robotPlanReport() const

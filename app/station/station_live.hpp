@@ -77,6 +77,7 @@ public:
     ui::live::StatusPanel* statusPanel() const { return status_; }
     ui::livemap::CameraPanel* cameraPanel() const { return camera_; }
     ui::livemap::RobotLayer* robotLayer() const { return robot_; }
+    ui::livemap::CoverageLayer* coverageLayer() const { return coverage_; }
     comms::station::DemoController* demo() const { return demo_; }
 
     /// Opens the records database for trials (a failure is a visible message; the station goes on).
@@ -131,6 +132,9 @@ private:
     ui::rtk::RtkPanel* rtkPanel_ = nullptr;
     QLabel* coverageLabel_ = nullptr; ///< status bar: covered %, area left, ETA (or "mission done")
     void showCoverage();
+    /// The coverage layer on the run's planned grid (cleared: a new run's coverage).
+    void showPlannedGrid();
+    bool coverageGridOwed_ = false; ///< a finished run's coverage stays on the map until the next upload
     QString signingSetting_; ///< comms::link::signingSettingValue of the key in use ("" none)
     std::optional<Field> field_;
     QString fieldGeoJson_;

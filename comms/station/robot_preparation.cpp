@@ -128,7 +128,10 @@ void RobotPreparation::onFrame(const mavlink::Frame& f)
         return;
     emit digestReport(QString::fromStdString(robotDigest_), static_cast<int>(d->waypoint_count), agrees);
     if (!agrees) { // the robot may still be planning the new fence: keep waiting, remember why
-        mismatch_ = QStringLiteral("the robot's plan digest %1 (%2 waypoints) differs from the station's %3 (%4 waypoints)")
+        // The last sentence: a robot older than the fence's sub-degE7 params plans the field
+        // rounded to ~1 cm, and nothing else would point at the version.
+        mismatch_ = QStringLiteral("the robot's plan digest %1 (%2 waypoints) differs from the station's %3 (%4 waypoints); "
+                                   "a robot with older software than the station plans the field rounded to about 1 cm")
                         .arg(QString::fromStdString(robotDigest_))
                         .arg(d->waypoint_count)
                         .arg(QString::fromStdString(stationDigest_))

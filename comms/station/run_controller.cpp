@@ -106,7 +106,13 @@ bool RunController::setField(const Field& field, const planning::PlannerParams& 
         if (error)
             *error = QString::fromUtf8(e.what());
         emit message(3, tr("Cannot plan %1: %2").arg(QString::fromStdString(field.name()), QString::fromUtf8(e.what())));
-        emit fieldLoadedChanged(hasField());
+        // The run drops what it held: the operator now sees a field or parameters the robot
+        // cannot run, and the old upload stayed Ready, so arm and start ran the old plan.
+        plan_.reset();
+        field_.reset();
+        plannedField_.reset();
+        setUploaded(false, false);
+        emit fieldLoadedChanged(false);
         return false;
     }
 }

@@ -8,6 +8,7 @@ parkbot_set_warnings(records_child)
 
 parkbot_add_qt_test(NAME test_records_store SOURCES test_records_store.cpp
                     LIBS parkbot_records parkbot_testsupport SQLite::SQLite3)
+target_include_directories(test_records_store PRIVATE ${CMAKE_SOURCE_DIR}/app/records) # migrations.hpp
 parkbot_add_qt_test(NAME test_records_durability SOURCES test_records_durability.cpp
                     LIBS parkbot_records parkbot_testsupport SQLite::SQLite3 LABEL integration TIMEOUT 120)
 add_dependencies(test_records_durability records_child)

@@ -4,6 +4,7 @@
 // stopping recording with a clear message while the caller carries on.
 #include "parkbot/core/error.hpp"
 #include "parkbot/records/record_writer.hpp"
+#include "migrations.hpp"
 #include "parkbot/records/sqlite_trial_store.hpp"
 #include "parkbot/records/trial_recorder.hpp"
 #include "parkbot/records/utc_time.hpp"
@@ -84,6 +85,7 @@ private slots:
     void regressionStationTrialsGetTheSimulationsFigures();
     void regressionOperatorTruthIsTheTrialsTableIv();
     void regressionADeletedTrialsIdIsNotGivenAgain();
+    void regressionAMigrationAnotherProcessRanFirstIsNotRunAgain();
 };
 
 void TestRecordsStore::migratesTodaysV1File()
@@ -445,6 +447,18 @@ void TestRecordsStore::regressionADeletedTrialsIdIsNotGivenAgain()
     SqliteTrialStore migrated(v1);
     migrated.deleteTrial(2);
     QCOMPARE(migrated.beginTrial({"2026-12-06T10:00:00.000Z", "lawn", "{}", 0, 0, "sim 1", 1, "", "", "", ""}), TrialId(3));
+}
+
+// Two processes opening an old file at once both read its version before either migrated; the
+// second then ran the step again and failed ("table trial_ids already exists"). The version is
+// read again under the write lock.
+void TestRecordsStore::regressionAMigrationAnotherProcessRanFirstIsNotRunAgain()
+{
+    QTemporaryDir dir;
+    Database db(dir.filePath("race.db").toStdString()); // migrated to the newest version
+    QCOMPARE(db.userVersion(), Database::schemaVersion());
+    migrate(db, Database::schemaVersion() - 1); // what the slower process had read
+    QCOMPARE(db.userVersion(), Database::schemaVersion());
 }
 
 void TestRecordsStore::readerMidQueryDoesNotBlockTheWriter()

@@ -89,6 +89,7 @@ private slots:
     void regressionARestoredWindowIsWhollyOnTheScreen();
     void regressionParametersChangedDuringARunReachTheNextUpload();
     void regressionSupervisingShowsTheStatusTab();
+    void regressionParametersTheRobotCannotRunLeaveNothingToRun();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -447,8 +448,8 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
 // and bringing them back took seven ticks in View > Panels. One action restores the layout.
 namespace {
 
-/// Whether the robot's plan (of the field as the fence carries it, rounded to 1e-7 degrees, with
-/// its own origin: another digest) is the desk's: the same cells and tour, waypoints within 1 cm.
+/// Whether the robot's plan (of the field as the fence items carry it) is the desk's: the same
+/// cells and tour, waypoints within 1 cm.
 QString robotPlanDiffers(const planning::CoveragePlan& desk, const planning::CoveragePlan& robot)
 {
     if (desk.report.free_cells != robot.report.free_cells || desk.report.turns != robot.report.turns ||
@@ -576,12 +577,23 @@ void TestStationWindow::regressionParametersChangedDuringARunReachTheNextUpload(
     QTest::keyClick(cell, Qt::Key_Up); // 0.27 -> 0.32 m while the robot drives 0.27 m lanes
     QCOMPARE(live.run().stationDigest(), running);
     QVERIFY(s.planning()->robotPlanText().isEmpty()); // the robot's plan is not this one yet
+    ui::livemap::CoverageLayer* coverage = s.live()->coverageLayer();
+    QTRY_VERIFY_WITH_TIMEOUT(coverage->coveredCells() > 0, 30000);
     QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
     QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state == comms::station::ReadinessState::EStopLatched, 15000);
     QTRY_VERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
     QVERIFY(live.run().stationDigest() != running);
     QVERIFY(!live.run().fieldUploaded());
     QVERIFY2(!s.planning()->robotPlanText().isEmpty(), "the desk does not show the robot's next plan");
+    // The finished run's coverage stays on the map (the new plan emptied it).
+    QVERIFY(coverage->coveredCells() > 0);
+    // Cleared e-stop, upload: the robot agrees to the 0.32 m plan, the coverage starts afresh.
+    live.run().resetEStop();
+    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state != comms::station::ReadinessState::EStopLatched, 15000);
+    live.run().upload();
+    QTRY_VERIFY_WITH_TIMEOUT(live.run().fieldUploaded(), 30000);
+    QCOMPARE(coverage->coveredCells(), std::size_t(0));
+    QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
 }
 
 // The station opened on a robot's link (or the demo) kept whichever tab the last session left in
@@ -608,6 +620,32 @@ void TestStationWindow::regressionSupervisingShowsTheStatusTab()
     QVERIFY2(s.window()->tabifiedDockWidgets(status).contains(planning), "status and planning are not tabs of one dock area");
     QTRY_VERIFY(status->isVisible());
     QVERIFY(planning->visibleRegion().isEmpty());
+}
+
+// Parameters the robot cannot plan with left the run holding the old plan (and an upload of it
+// Ready), while the desk showed the new values: arm and start would have run the old plan.
+void TestStationWindow::regressionParametersTheRobotCannotRunLeaveNothingToRun()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
+    comms::station::RunController& run = s.live()->live().run();
+    QTRY_VERIFY(run.hasField());
+    auto* clearance = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("clearanceSpin"));
+    QVERIFY(clearance);
+    clearance->setFocus();
+    clearance->selectAll();
+    QTest::keyClicks(clearance, QStringLiteral("2"));
+    QTest::keyClick(clearance, Qt::Key_Enter); // 2 m from every edge of a 7 m lawn: nothing to cover
+    QTRY_VERIFY(!run.hasField());
+    QVERIFY(run.stationDigest().isEmpty());
+    bool said = false;
+    for (int r = 0; r < s.messages()->model()->rowCount(); ++r)
+        said = said || s.messages()->model()->message(r).text.contains(QStringLiteral("cannot plan this field with these parameters"));
+    QVERIFY(said);
+    // Back to the robot's values: the run holds the field again.
+    QTest::mouseClick(s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton")), Qt::LeftButton);
+    QTRY_VERIFY(run.hasField());
 }
 
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()

@@ -32,6 +32,9 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, do
     s->setSuffix(suffix);
     s->setToolTip(tip);
     s->setAccelerated(true);
+    // Values when typed in full (Enter, leaving the box), not at each key: typing 0.15 passed
+    // through 0.1, and every value re-plans the robot's field on the GUI thread.
+    s->setKeyboardTracking(false);
     return s;
 }
 

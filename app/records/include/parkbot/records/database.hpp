@@ -35,7 +35,8 @@ public:
     /// The schema version this build writes.
     static int schemaVersion();
     /// The oldest version a read-only open reads as it is: v4 only added `trial_ids`, which no
-    /// read uses, so `trials list` reads a v3 file without migrating it (it never writes).
+    /// read uses, so `trials list` reads a v3 file without migrating it (unless it reopens the
+    /// file for writing to mark a dead recorder's trial interrupted: that open migrates).
     static constexpr int kOldestReadableSchema = 3;
 
     sqlite3* handle() const { return db_; }
