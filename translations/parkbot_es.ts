@@ -1613,18 +1613,20 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>hace %1 s</translation>
     </message>
     <message>
-        <source>LAST KNOWN (%1): %2
-%3 · %4</source>
-        <translation>ÚLTIMO CONOCIDO (%1): %2
-%3 · %4</translation>
-    </message>
-    <message>
         <source>%1 (last known, %2)</source>
         <translation>%1 (último conocido, %2)</translation>
     </message>
     <message>
         <source>NOTHING HEARD for %1 s</source>
         <translation>NADA RECIBIDO desde hace %1 s</translation>
+    </message>
+    <message>
+        <source>LAST KNOWN (%1):
+%2
+%3 · %4</source>
+        <translation>ÚLTIMO CONOCIDO (%1):
+%2
+%3 · %4</translation>
     </message>
 </context>
 <context>

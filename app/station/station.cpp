@@ -430,7 +430,7 @@ void Station::arrangeDocks()
             window_->tabifyDockWidget(last, w);
             last = w;
         }
-    (options_.demo ? dock("dockStatus") : planning)->raise();
+    (options_.demo || !options_.linkUrl.isEmpty() ? dock("dockStatus") : planning)->raise();
     problems->raise();
     window_->addDockWidget(Qt::BottomDockWidgetArea, dock("dockMessages"));
     // Widths from the screenshots (scripts/screenshot, 1600 x 1000): the status panel's values

@@ -35,6 +35,7 @@
 #include <QSettings>
 #include <QShortcut>
 #include <QRegularExpression>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QProgressBar>
@@ -81,11 +82,38 @@ private slots:
     void regressionStatusPanelDashesCrossTrackNotYetSent();
     void regressionBandwidthOverTheBudgetSaysSo();
     void regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost();
+    void regressionTheFixBadgeIsAsTallAsItsLines();
     void regressionAbortIsAHold();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
 };
+
+// At 1366 x 768 the fix badge's two lines took 150 px of the Status dock (a word-wrapped label
+// in the dock's scroll area), and Mission, Accuracy and Battery were all that showed below it.
+void TestStationLive::regressionTheFixBadgeIsAsTallAsItsLines()
+{
+    QScrollArea dock; // as MainWindow::addPanel puts a panel in its dock
+    dock.setWidgetResizable(true);
+    auto* panel = new ui::live::StatusPanel;
+    dock.setWidget(panel);
+    dock.resize(460, 260);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    RobotSnapshot s;
+    s.sysid = 1;
+    s.linkAlive = true;
+    s.fixType = 6;
+    s.satellites = 17;
+    s.lastHeard_s = 0.1;
+    panel->setSnapshot(s);
+    auto* badge = panel->findChild<QLabel*>(QStringLiteral("fixBadge"));
+    QVERIFY(badge);
+    QCoreApplication::processEvents();
+    const int lines = int(badge->text().count(QLatin1Char('\n'))) + 1;
+    const int enough = lines * QFontMetrics(badge->font()).lineSpacing() + 2 * badge->margin() + 8;
+    QVERIFY2(badge->height() <= enough, qPrintable(QStringLiteral("%1 px for %2 lines (%3 px would do)").arg(badge->height()).arg(lines).arg(enough)));
+}
 
 // Found in an audit: Abort was a plain click; one stray click ended a trial.
 void TestStationLive::regressionAbortIsAHold()
@@ -124,7 +152,7 @@ void TestStationLive::regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost
     s.linkAlive = false;
     s.lastHeard_s = 42.3;
     panel.setSnapshot(s);
-    QVERIFY2(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("LAST KNOWN (42 s ago): RTK FIXED")),
+    QVERIFY2(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("LAST KNOWN (42 s ago):\nRTK FIXED")),
              qPrintable(panel.valueText(QStringLiteral("fix"))));
     QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed) (last known, 42 s ago)"));
     QCOMPARE(panel.valueText(QStringLiteral("link")), QStringLiteral("NOTHING HEARD for 42 s"));

@@ -8,6 +8,7 @@
 #include "parkbot/ui/local_number.hpp"
 
 #include <QGridLayout>
+#include <QVBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 
@@ -25,7 +26,8 @@ StatusPanel::StatusPanel(QWidget* parent)
 {
     setObjectName(QStringLiteral("statusPanel"));
     applySunlightLook(this);
-    auto* grid = new QGridLayout(this);
+    auto* outer = new QVBoxLayout(this);
+    auto* grid = new QGridLayout;
     grid->setColumnStretch(1, 1);
 
     QFont title = font();
@@ -37,14 +39,19 @@ StatusPanel::StatusPanel(QWidget* parent)
     // The fix badge: the fix in words and colour, then satellites and correction age on a
     // second line ("RTK FIXED" / "18 sats · corr 0.8 s"), so a narrow dock never clips it.
     fix_ = new QLabel(this);
+    fix_->setObjectName(QStringLiteral("fixBadge"));
     fix_->setFont(big);
     fix_->setAlignment(Qt::AlignCenter);
     fix_->setAutoFillBackground(true);
     fix_->setMargin(6);
-    fix_->setWordWrap(true);
+    // Lines of its own, not word wrap: a wrapped label in the panel's scroll area was given the
+    // height of many more lines (two lines took 150 px of a 768 px screen, and the rows below
+    // needed scrolling). Each line is short; a narrower dock scrolls sideways, never clips.
+    fix_->setWordWrap(false);
     fix_->setToolTip(tr("GNSS fix: the robot drives its mission only with RTK fixed. Satellites used in the fix; "
                         "age of the RTK corrections the receiver has"));
-    grid->addWidget(fix_, 0, 0, 1, 2);
+    outer->addWidget(fix_);
+    outer->addLayout(grid);
     values_.insert(QStringLiteral("fix"), fix_);
 
     // Values wrap (never clipped at the dock's edge); the title column keeps its words.
@@ -142,7 +149,7 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     fix_->setPalette(pal);
     satellitesText_ = s.satellites < 0 ? tr("sats n/a") : tr("%n sats", nullptr, s.satellites);
     correctionText_ = s.correctionAge_s < 0 ? tr("corr n/a") : tr("corr %1 s").arg(decimal(s.correctionAge_s, 1));
-    setSteadyText(fix_, lost ? tr("LAST KNOWN (%1): %2\n%3 \u00B7 %4").arg(heardAgo, fixName(s.fixType), satellitesText_, correctionText_)
+    setSteadyText(fix_, lost ? tr("LAST KNOWN (%1):\n%2\n%3 \u00B7 %4").arg(heardAgo, fixName(s.fixType), satellitesText_, correctionText_)
                              : tr("%1\n%2 \u00B7 %3").arg(fixName(s.fixType), satellitesText_, correctionText_));
     for (QLabel* v : std::as_const(values_)) {
         if (v == fix_)
