@@ -269,8 +269,11 @@ void MainWindow::keepDockTabTitlesWhole()
 void MainWindow::fitOnScreen()
 {
     const QScreen* shown = screen();
-    if (!shown || isMaximized() || isFullScreen())
-        return; // the window system places those itself; a geometry would undo them
+    // Full screen covers the panels by design. A maximized window is left alone where it fits
+    // (a window manager's maximized frame is the available area); one that does not, is not
+    // maximized in fact (X11 without a window manager: the window came back 20 px low).
+    if (!shown || isFullScreen())
+        return;
     const QRect available = shown->availableGeometry();
     const QRect frame = frameGeometry();
     const QRect client = geometry();
