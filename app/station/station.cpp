@@ -430,7 +430,7 @@ void Station::arrangeDocks()
             window_->tabifyDockWidget(last, w);
             last = w;
         }
-    (options_.demo || !options_.linkUrl.isEmpty() ? dock("dockStatus") : planning)->raise();
+    (supervising() ? dock("dockStatus") : planning)->raise();
     problems->raise();
     window_->addDockWidget(Qt::BottomDockWidgetArea, dock("dockMessages"));
     // Widths from the screenshots (scripts/screenshot, 1600 x 1000): the status panel's values
@@ -464,9 +464,9 @@ bool Station::start(QString* error)
     window_->layout()->activate(); // its minimum from the docks as arranged, not as first added
     if (const QScreen* screen = window_->screen())
         window_->resize(window_->size().boundedTo(screen->availableGeometry().size()));
-    // Supervising (the demo, or a robot's link at start): the Status tab in front whatever the
-    // last session left there (the docs' live picture showed the planning desk).
-    if (restored && (options_.demo || !options_.linkUrl.isEmpty()))
+    // Supervising: the Status tab in front whatever the last session left there (the docs' live
+    // picture showed the planning desk).
+    if (supervising())
         if (auto* status = window_->findChild<QDockWidget*>(QStringLiteral("dockStatus")))
             status->raise();
     if (restored) {

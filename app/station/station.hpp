@@ -104,6 +104,8 @@ private:
     void fieldValidityChanged();
     /// The editor's valid field as it is planned (a drawn one as its saved GeoJSON reads back).
     std::optional<Field> plannableField() const;
+    /// Started to supervise a robot: the demo, or a robot's link at start.
+    bool supervising() const { return options_.demo || !options_.linkUrl.isEmpty(); }
     /// The field and the desk's parameters to the live run; the desk shows the robot's plan.
     void sendFieldToRobot(const std::optional<Field>& field);
     void openRecordedRing(const QList<parkbot::GeoPoint>& ring);

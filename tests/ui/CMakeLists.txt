@@ -34,6 +34,9 @@ add_dependencies(test_boundary_drive parkbot-onboard)
 parkbot_add_qt_test(NAME test_station_window SOURCES test_station_window.cpp
                     LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 300)
 add_dependencies(test_station_window parkbot parkbot-station parkbot-onboard)
+parkbot_add_qt_test(NAME test_station_upload SOURCES test_station_upload.cpp
+                    LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 180)
+add_dependencies(test_station_upload parkbot-onboard)
 # Reviewing recorded trials (issue 12): the trials model (QAbstractItemModelTester), replay by time on the map, timeline, delete, notes, export.
 parkbot_add_qt_test(NAME test_review SOURCES test_review.cpp LIBS parkbot_ui_review parkbot_station parkbot_testsupport Qt6::Widgets TIMEOUT 90)
 parkbot_add_qt_test(NAME test_review_panels SOURCES test_review_panels.cpp LIBS parkbot_ui_review parkbot_records parkbot_testsupport Qt6::Widgets Qt6::Charts)

@@ -2,6 +2,7 @@
 // opened from the command line, by the File menu or dropped on the window is checked and
 // planned with the same library as `parkbot plan`; settings persist; German is loaded.
 #include "station.hpp"
+#include "station_test_setup.hpp"
 #include "station_live.hpp"
 
 #include "parkbot/comms/link/udp_transport.hpp"
@@ -85,30 +86,14 @@ private slots:
     void regressionQuitAsksBeforeLosingFieldEdits();
     void regressionRedoKeyRedoes();
     void regressionADrawnFieldPlansAsItsSavedFile();
-    void regressionUploadSendsWhatTheDeskPlanned();
     void regressionARestoredWindowIsWhollyOnTheScreen();
-    void regressionParametersChangedDuringARunReachTheNextUpload();
     void regressionSupervisingShowsTheStatusTab();
-    void regressionParametersTheRobotCannotRunLeaveNothingToRun();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
     QTemporaryDir dir_;
-    station::StationOptions options() const
-    {
-        station::StationOptions o;
-        o.databasePath = dir_.filePath(QStringLiteral("records.sqlite"));
-        return o;
-    }
-    /// parkbot-station --demo at 20x recording into DB_NAME in the test's folder.
-    station::StationOptions demoOptions(const QString& dbName) const
-    {
-        station::StationOptions o = options();
-        o.databasePath = dir_.filePath(dbName);
-        o.demo = true;
-        o.demoSpeedUp = 20;
-        return o;
-    }
+    station::StationOptions options() const { return test::stationOptions(dir_); }
+    station::StationOptions demoOptions(const QString& dbName) const { return test::demoStationOptions(dir_, dbName); }
     /// `parkbot plan` options for the planning desk's cell and clearance (its other values are the CLI's defaults).
     static QStringList cliPlanOptions(const station::Station& s)
     {
@@ -131,12 +116,8 @@ private:
 
 void TestStationWindow::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true); // settings and data in a test folder
-    QCoreApplication::setOrganizationName(QStringLiteral("ParkbotTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("test_station_window"));
+    test::prepareStationTest(QStringLiteral("test_station_window"));
     QVERIFY(dir_.isValid());
-    // The demo finds the simulated robot beside the station; a test runs from tests/.
-    qputenv("PARKBOT_ONBOARD", test::binary(QStringLiteral("parkbot-onboard")).toLocal8Bit());
 }
 
 void TestStationWindow::init()
@@ -444,97 +425,6 @@ void TestStationWindow::regressionADrawnFieldPlansAsItsSavedFile()
     QTRY_VERIFY2(stats->text().contains(QStringLiteral("undefined")), qPrintable(stats->text()));
 }
 
-// Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
-// and bringing them back took seven ticks in View > Panels. One action restores the layout.
-namespace {
-
-/// Whether the robot's plan (of the field as the fence items carry it) is the desk's: the same
-/// cells and tour, waypoints within 1 cm.
-QString robotPlanDiffers(const planning::CoveragePlan& desk, const planning::CoveragePlan& robot)
-{
-    if (desk.report.free_cells != robot.report.free_cells || desk.report.turns != robot.report.turns ||
-        desk.waypoints_geo.size() != robot.waypoints_geo.size())
-        return QStringLiteral("free cells %1/%2, turns %3/%4, waypoints %5/%6")
-            .arg(desk.report.free_cells).arg(robot.report.free_cells).arg(desk.report.turns).arg(robot.report.turns)
-            .arg(desk.waypoints_geo.size()).arg(robot.waypoints_geo.size());
-    for (std::size_t i = 0; i < desk.waypoints_geo.size(); ++i) {
-        const GeoPoint& a = desk.waypoints_geo[i];
-        const GeoPoint& b = robot.waypoints_geo[i];
-        const double north_m = (a.lat_deg - b.lat_deg) * 111320.0;
-        const double east_m = (a.lon_deg - b.lon_deg) * 111320.0 * std::cos(a.lat_deg * M_PI / 180.0);
-        if (std::hypot(north_m, east_m) > 0.01)
-            return QStringLiteral("waypoint %1 is %2 m apart").arg(i).arg(std::hypot(north_m, east_m));
-    }
-    return {};
-}
-
-} // namespace
-
-// The desk planned 0.30 m lanes while Upload sent the mission's 0.27 m and said nothing: the
-// robot ran another path than the one on the map. The desk starts at the robot's values now,
-// and Upload sends the desk's values: the robot's plan is the desk's.
-void TestStationWindow::regressionUploadSendsWhatTheDeskPlanned()
-{
-    station::Station s(options());
-    QVERIFY(s.start());
-    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
-    QSignalSpy planned(s.planning(), &ui::planning::PlanningPanel::planReady);
-    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
-    comms::station::RunController& run = s.live()->live().run();
-    QTRY_VERIFY(run.hasField());
-    const auto desk = [&s] { return s.planning()->params(); };
-    QVERIFY(std::abs(desk().cell_m - 0.27) < 1e-9);
-    QVERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
-    QTRY_VERIFY(s.planning()->canPlan());
-    s.planning()->startPlanning();
-    QVERIFY(planned.wait(60000));
-    const QString atDefaults = run.stationDigest();
-    QVERIFY(run.stationPlan());
-    QString differs = robotPlanDiffers(*s.planning()->plan(), *run.stationPlan());
-    QVERIFY2(differs.isEmpty(), qPrintable(differs));
-    QVERIFY2(s.planning()->robotPlanText().startsWith(QStringLiteral("This plan")), qPrintable(s.planning()->robotPlanText()));
-    QCOMPARE(run.stationDigest(), s.planning()->digest());
-    auto* note = s.window()->findChild<QLabel*>(QStringLiteral("uploadNote"));
-    QVERIFY(note && note->isVisible());
-    QVERIFY2(note->text().contains(QStringLiteral("Upload sends")), qPrintable(note->text()));
-    auto* robotValues = s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton"));
-    QVERIFY(robotValues && !robotValues->isEnabled());
-
-    // The operator widens the lanes: the robot will be sent 0.32 m.
-    auto* cell = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("cellSpin"));
-    QVERIFY(cell);
-    cell->setFocus();
-    QTest::keyClick(cell, Qt::Key_Up);
-    QVERIFY(std::abs(desk().cell_m - 0.32) < 1e-9);
-    QTRY_VERIFY(std::abs(run.plannedParams().cell_m - 0.32) < 1e-6);
-    planned.clear();
-    QTRY_VERIFY(s.planning()->canPlan());
-    s.planning()->startPlanning();
-    QVERIFY(planned.wait(60000));
-    QVERIFY(run.stationDigest() != atDefaults);
-    differs = robotPlanDiffers(*s.planning()->plan(), *run.stationPlan());
-    QVERIFY2(differs.isEmpty(), qPrintable(differs));
-    QVERIFY2(s.planning()->robotPlanText().startsWith(QStringLiteral("This plan")), qPrintable(s.planning()->robotPlanText()));
-    QCOMPARE(run.stationDigest(), s.planning()->digest());
-
-    // "Robot's values" puts the mission's back, and the robot is sent them again.
-    QVERIFY(robotValues->isEnabled());
-    QTest::mouseClick(robotValues, Qt::LeftButton);
-    QVERIFY(std::abs(desk().cell_m - 0.27) < 1e-9);
-    QVERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
-    QCOMPARE(run.stationDigest(), atDefaults);
-    QVERIFY(!robotValues->isEnabled());
-
-    // A start picked on the desk is not sent: the panel says why the robot's tour is another.
-    s.planning()->setStartPoint(run.stationPlan()->waypoints_geo.at(run.stationPlan()->waypoints_geo.size() / 2));
-    planned.clear();
-    QTRY_VERIFY(s.planning()->canPlan());
-    s.planning()->startPlanning();
-    QVERIFY(planned.wait(60000));
-    QVERIFY(s.planning()->digest() != run.stationDigest());
-    QVERIFY2(s.planning()->robotPlanText().contains(QStringLiteral("not sent the start point")), qPrintable(s.planning()->robotPlanText()));
-}
-
 // Restored from the settings the window came back lower than it was saved (X11 without a window
 // manager: 20 px), its status bar below the screen's edge; any saved place partly off the screen
 // did the same. It is moved onto the screen now.
@@ -557,43 +447,6 @@ void TestStationWindow::regressionARestoredWindowIsWhollyOnTheScreen()
     QVERIFY2(available.contains(g), qPrintable(QStringLiteral("%1,%2 %3x%4 on %5,%6 %7x%8")
                                                    .arg(g.x()).arg(g.y()).arg(g.width()).arg(g.height())
                                                    .arg(available.x()).arg(available.y()).arg(available.width()).arg(available.height())));
-}
-
-// A field or parameter changed during a run was dropped ("changes apply after the run" never
-// happened): the upload after the run sent the old field and its digest agreed. It is given to
-// the run when the mission ends (here: the demo e-stopped by F1).
-void TestStationWindow::regressionParametersChangedDuringARunReachTheNextUpload()
-{
-    const station::StationOptions o = demoOptions(QStringLiteral("pending.sqlite"));
-    station::Station s(o);
-    QVERIFY(s.start());
-    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
-    comms::station::LiveStation& live = s.live()->live();
-    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state == comms::station::ReadinessState::Running, 60000);
-    const QString running = live.run().stationDigest();
-    auto* cell = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("cellSpin"));
-    QVERIFY(cell);
-    cell->setFocus();
-    QTest::keyClick(cell, Qt::Key_Up); // 0.27 -> 0.32 m while the robot drives 0.27 m lanes
-    QCOMPARE(live.run().stationDigest(), running);
-    QVERIFY(s.planning()->robotPlanText().isEmpty()); // the robot's plan is not this one yet
-    ui::livemap::CoverageLayer* coverage = s.live()->coverageLayer();
-    QTRY_VERIFY_WITH_TIMEOUT(coverage->coveredCells() > 0, 30000);
-    QTest::keyClick(s.window()->mapView(), Qt::Key_F1);
-    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state == comms::station::ReadinessState::EStopLatched, 15000);
-    QTRY_VERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
-    QVERIFY(live.run().stationDigest() != running);
-    QVERIFY(!live.run().fieldUploaded());
-    QVERIFY2(!s.planning()->robotPlanText().isEmpty(), "the desk does not show the robot's next plan");
-    // The finished run's coverage stays on the map (the new plan emptied it).
-    QVERIFY(coverage->coveredCells() > 0);
-    // Cleared e-stop, upload: the robot agrees to the 0.32 m plan, the coverage starts afresh.
-    live.run().resetEStop();
-    QTRY_VERIFY_WITH_TIMEOUT(live.readiness().report().state != comms::station::ReadinessState::EStopLatched, 15000);
-    live.run().upload();
-    QTRY_VERIFY_WITH_TIMEOUT(live.run().fieldUploaded(), 30000);
-    QCOMPARE(coverage->coveredCells(), std::size_t(0));
-    QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
 }
 
 // The station opened on a robot's link (or the demo) kept whichever tab the last session left in
@@ -622,32 +475,8 @@ void TestStationWindow::regressionSupervisingShowsTheStatusTab()
     QVERIFY(planning->visibleRegion().isEmpty());
 }
 
-// Parameters the robot cannot plan with left the run holding the old plan (and an upload of it
-// Ready), while the desk showed the new values: arm and start would have run the old plan.
-void TestStationWindow::regressionParametersTheRobotCannotRunLeaveNothingToRun()
-{
-    station::Station s(options());
-    QVERIFY(s.start());
-    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson"))));
-    comms::station::RunController& run = s.live()->live().run();
-    QTRY_VERIFY(run.hasField());
-    auto* clearance = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("clearanceSpin"));
-    QVERIFY(clearance);
-    clearance->setFocus();
-    clearance->selectAll();
-    QTest::keyClicks(clearance, QStringLiteral("2"));
-    QTest::keyClick(clearance, Qt::Key_Enter); // 2 m from every edge of a 7 m lawn: nothing to cover
-    QTRY_VERIFY(!run.hasField());
-    QVERIFY(run.stationDigest().isEmpty());
-    bool said = false;
-    for (int r = 0; r < s.messages()->model()->rowCount(); ++r)
-        said = said || s.messages()->model()->message(r).text.contains(QStringLiteral("cannot plan this field with these parameters"));
-    QVERIFY(said);
-    // Back to the robot's values: the run holds the field again.
-    QTest::mouseClick(s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton")), Qt::LeftButton);
-    QTRY_VERIFY(run.hasField());
-}
-
+// Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
+// and bringing them back took seven ticks in View > Panels. One action restores the layout.
 void TestStationWindow::resetPanelLayoutBringsEveryPanelBack()
 {
     station::Station s(options());
