@@ -140,16 +140,27 @@ QJsonObject trialShown(const QString& db, qint64 id)
     return QJsonDocument::fromJson(r.out).object();
 }
 
+/// The desk listens on a free loopback port (*port, for a restarted robot) and the robot starts
+/// talking to it. Check QTest::currentTestFailed() after it.
+void connectRobot(Desk& desk, OnboardProcess& robot, quint16* port = nullptr)
+{
+    const quint16 p = comms::link::UdpTransport::freeLoopbackPort();
+    if (port)
+        *port = p;
+    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(p)));
+    robot.start(p);
+    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+}
+
 /// The paper field on a real robot (speed-up 5) brought to Running from the desk: connect, RTK
 /// fixed, upload, arm, start. Check QTest::currentTestFailed() after it.
 void runPaperFieldToRunning(Desk& desk, OnboardProcess& robot)
 {
     const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
     QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
-    robot.start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    connectRobot(desk, robot);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
     QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
     run.upload();
@@ -200,11 +211,10 @@ void TestStationLiveRun::rakeBrushGnssAndTheTrialsCommands()
     const auto loaded = loadFieldFile(test::sharedData(QStringLiteral("fields/paper-trial-field.geojson")).toStdString());
     QVERIFY(loaded.ok());
     QVERIFY(desk.station.setField(loaded.fields.front(), autonomy::defaultMissionPlanner()));
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
     OnboardProcess robot(simOptions(5));
-    robot.start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    connectRobot(desk, robot);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
 
     // The fix badge: fix, satellites and correction age as the robot reports them.
@@ -396,11 +406,11 @@ void TestStationLiveRun::regressionARestartedRobotIsNotReadyForTheOldUpload()
     planning::PlannerParams params = autonomy::defaultMissionPlanner();
     params.angle_deg = 30.0; // not the robot's own plan of its file
     QVERIFY(desk.station.setField(loaded.fields.front(), params));
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
     auto robot = std::make_unique<OnboardProcess>(simOptions(5));
-    robot->start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    quint16 port = 0;
+    connectRobot(desk, *robot, &port);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
     Readiness& readiness = desk.station.readiness();
     QTRY_VERIFY_WITH_TIMEOUT(desk.status.valueText(QStringLiteral("fix")).contains(QStringLiteral("RTK FIXED")), 15000);
@@ -433,11 +443,10 @@ void TestStationLiveRun::regressionRefusalsSayTheRobotsReason()
 {
     Desk desk;
     QVERIFY(desk.open());
-    const quint16 port = comms::link::UdpTransport::freeLoopbackPort();
-    QVERIFY(desk.station.connection().connectTo(QStringLiteral("udp://:%1").arg(port)));
     OnboardProcess robot(simOptions(5));
-    robot.start(port);
-    QTRY_VERIFY_WITH_TIMEOUT(desk.station.connection().activeVehicle() != nullptr, 10000);
+    connectRobot(desk, robot);
+    if (QTest::currentTestFailed())
+        return;
     RunController& run = desk.station.run();
     run.start(); // not armed
     QTRY_VERIFY_WITH_TIMEOUT(desk.commands.lastIs(QStringLiteral("start"), RunController::CommandState::Failed), 5000);

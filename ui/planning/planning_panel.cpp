@@ -485,7 +485,8 @@ void PlanningPanel::setRobotPlanReport(std::optional<PlanReport> report)
     showRobotPlan();
 }
 
-QString PlanningPanel::robotPlanText() const { return robotPlanLabel_->isVisible() ? robotPlanLabel_->text() : QString(); }
+// isHidden, not isVisible: behind another dock tab the row is not visible but still says it.
+QString PlanningPanel::robotPlanText() const { return robotPlanLabel_->isHidden() ? QString() : robotPlanLabel_->text(); }
 
 void PlanningPanel::showRobotPlan()
 {
