@@ -254,7 +254,7 @@ void Station::fieldValidityChanged()
 
 void Station::sendFieldToRobot(const std::optional<Field>& field)
 {
-    planning_->setRobotPlanReport(live_->setField(field, planning_->params()) ? live_->robotPlanReport() : std::nullopt);
+    live_->setField(field, planning_->params()); // robotPlanChanged tells the planning desk
 }
 
 std::optional<Field> Station::plannableField() const

@@ -222,13 +222,18 @@ void StationLive::buildPanels()
     // would die with its dock being closed, and two would make F1 ambiguous).
     if (QShortcut* own = commands_->estopShortcut())
         own->setEnabled(false);
-    commands_->setCompactEStop(true); // the big one is beside the readiness line
+    commands_->setEStopInWindow(true); // the big one is beside the readiness line
     // F1 from every window, a modal dialog's included (a shortcut is blocked by the dialog).
     auto* f1 = new ui::live::EStopKey(&window_);
     f1->setObjectName(QStringLiteral("estopKey"));
     connect(f1, &ui::live::EStopKey::pressed, &live_->run(), &comms::station::RunController::estop);
     connect(&live_->run(), &comms::station::RunController::fieldLoadedChanged, status_,
             [this] { status_->setStationDigest(live_->run().stationDigest()); });
+    connect(&live_->run(), &comms::station::RunController::fieldLoadedChanged, this, [this](bool loaded) {
+        if (loaded)
+            robotCopyReady();
+    });
+    connect(&live_->run(), &comms::station::RunController::fieldRefused, this, &StationLive::robotCopyRefused);
 
     auto* connection = new ui::live::ConnectionWidget(live_->connection());
     camera_ = new ui::livemap::CameraPanel;
@@ -466,65 +471,73 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
     if (pending_ && !missionUnderWay(int(live_->readiness().report().state), missionState_) &&
         !isOnMission(missionState_)) {
         const PendingField p = *pending_;
-        const bool taken = setField(p.field, p.params);
-        emit robotPlanChanged(taken ? robotPlanReport() : std::nullopt);
+        setField(p.field, p.params);
     }
     if (s.hasPose && s.fixType >= 2)
         rtkPanel_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0); // the panel shows it and hands it on (GGA)
 }
 
-namespace {
-
-// What the robot would be sent: the field's GeoJSON and the PLAN_* values, as one text to compare.
-QString planKey(const QString& geojson, const planning::PlannerParams& params)
-{
-    QString key = geojson;
-    for (const auto& [name, value] : comms::vehicle::plannerParameterValues(params))
-        key += QStringLiteral("\n%1=%2").arg(QString::fromStdString(name)).arg(double(value), 0, 'g', 9);
-    return key;
-}
-
-} // namespace
-
-bool StationLive::setField(const std::optional<Field>& field, const planning::PlannerParams& params)
+void StationLive::setField(const std::optional<Field>& field, const planning::PlannerParams& params)
 {
     if (!field)
-        return false;
+        return;
     if (missionUnderWay(int(live_->readiness().report().state), missionState_)) {
         // The robot runs the field it has; this one is given to the run once it ends (before,
         // it never was: an upload after the run sent the old field, and agreed).
         pending_ = PendingField{*field, params};
-        return false;
+        emit robotPlanChanged(std::nullopt);
+        return;
     }
     pending_.reset();
-    const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {*field}));
-    const QString key = planKey(geojson, params);
-    if (key == planKey_ && live_->run().hasField())
-        return true;
-    if (key == refusedKey_)
-        return false; // said once (every edit reaches here twice: validity and problems)
-    const bool wasUploaded = live_->run().fieldUploaded();
-    QString error;
-    if (!live_->setField(*field, params, &error)) {
-        refusedKey_ = key;
-        report(kWarning, tr("The robot cannot plan this field with these parameters: %1").arg(error));
-        return false;
+    comms::station::RunController& run = live_->run();
+    const QString key = comms::station::RunController::planKey(*field, params);
+    if (key == refusedKey_) {
+        emit robotPlanChanged(std::nullopt); // said once (every edit reaches here twice: validity and problems)
+        return;
     }
-    if (wasUploaded)
-        report(kWarning, geojson == fieldGeoJson_ ? tr("The planner's parameters changed after the upload: upload the field again.")
-                                                 : tr("The field changed after the upload: upload it again."));
-    refusedKey_.clear();
-    field_ = field;
-    fieldGeoJson_ = geojson;
-    planKey_ = key;
-    params_ = params;
-    // The map keeps a finished run's coverage until the next upload (a change after an e-stop
-    // or Done emptied it just when the operator looks at what was covered).
-    if (coverage_->coveredCells() > 0)
-        coverageGridOwed_ = true;
-    else
-        showPlannedGrid();
-    return true;
+    // Edits faster than their plans: an upload undone by the first still needs its warning.
+    const bool wasUploaded = run.fieldUploaded() || (requested_ && requested_->wasUploaded);
+    requested_ = RequestedField{*field, params, key, wasUploaded};
+    run.planField(*field, params); // robotCopyReady or robotCopyRefused when planned, off the GUI thread
+    if (!run.planningField())
+        robotCopyReady(); // the run holds it already (the demo set it, or an edit was undone)
+}
+
+void StationLive::robotCopyReady()
+{
+    comms::station::RunController& run = live_->run();
+    if (!requested_ || run.fieldKey() != requested_->key)
+        return;
+    const RequestedField r = *std::exchange(requested_, std::nullopt);
+    if (r.key != planKey_) {
+        const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {r.field}));
+        if (r.wasUploaded)
+            report(kWarning, geojson == fieldGeoJson_ ? tr("The planner's parameters changed after the upload: upload the field again.")
+                                                     : tr("The field changed after the upload: upload it again."));
+        refusedKey_.clear();
+        field_ = r.field;
+        fieldGeoJson_ = geojson;
+        planKey_ = r.key;
+        params_ = r.params;
+        // The map keeps a finished run's coverage until the next upload (a change after an
+        // e-stop or Done emptied it just when the operator looks at what was covered).
+        if (coverage_->coveredCells() > 0)
+            coverageGridOwed_ = true;
+        else
+            showPlannedGrid();
+    }
+    emit robotPlanChanged(robotPlanReport());
+}
+
+void StationLive::robotCopyRefused(const QString& error)
+{
+    if (!requested_)
+        return;
+    refusedKey_ = requested_->key;
+    planKey_.clear();
+    requested_.reset();
+    report(kWarning, tr("The robot cannot plan this field with these parameters: %1").arg(error));
+    emit robotPlanChanged(std::nullopt);
 }
 
 void StationLive::showPlannedGrid()

@@ -85,9 +85,9 @@ public:
     /// Signs the link with the key in this file (from --signing-key); false with *error.
     bool setSigningKeyFile(const QString& path, QString* error);
     /// The field the robot will run (the editor's valid field) and the planner parameters Upload
-    /// sends with it (the planning desk's); ignored during a run.
-    /// True when the run holds this field and these parameters now.
-    bool setField(const std::optional<Field>& field, const planning::PlannerParams& params);
+    /// sends with it (the planning desk's); kept for after a run given during one. The robot's
+    /// copy is planned off the GUI thread: robotPlanChanged says when the run holds it.
+    void setField(const std::optional<Field>& field, const planning::PlannerParams& params);
     /// The report of the plan the robot will be asked to agree to, if any.
     std::optional<planning::PlanReport> robotPlanReport() const;
     bool connectTo(const QString& url);
@@ -99,8 +99,8 @@ signals:
     void openFieldRequested(const QString& path);
     /// A ring recorded by driving, WGS84, to open in the editor as a new field.
     void recordedBoundary(const QList<parkbot::GeoPoint>& ring);
-    /// The run took a field given during the last run (setField), now that it ended: the
-    /// robot's plan, or none when the robot cannot run it.
+    /// The run took the field last given (setField), or a field given during the last run now
+    /// that it ended: the robot's plan, or none when the robot cannot run it (or not yet).
     void robotPlanChanged(const std::optional<parkbot::planning::PlanReport>& report);
 
 private:
@@ -143,7 +143,16 @@ private:
         planning::PlannerParams params;
     };
     std::optional<PendingField> pending_; ///< given during a run, for the run after it
-    QString planKey_;   ///< field and parameters last given to the run (planKey in the .cpp)
+    struct RequestedField {
+        Field field;
+        planning::PlannerParams params;
+        QString key;      ///< RunController::planKey
+        bool wasUploaded; ///< the run had an upload when this (or an edit before it) came
+    };
+    std::optional<RequestedField> requested_; ///< given to the run, its robot copy being planned
+    void robotCopyReady();
+    void robotCopyRefused(const QString& error);
+    QString planKey_;   ///< field and parameters the run last took (RunController::planKey)
     planning::PlannerParams params_ = autonomy::defaultMissionPlanner();
     QSet<QString> sentLogged_; ///< commands pending whose sending is in the messages already
     QString refusedKey_; ///< a field and parameters the robot cannot run, said once

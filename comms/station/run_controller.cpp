@@ -1,5 +1,6 @@
 #include "parkbot/comms/station/run_controller.hpp"
 
+#include "parkbot/comms/station/robot_copy_planner.hpp"
 #include "parkbot/comms/station/robot_preparation.hpp"
 #include "parkbot/comms/vehicle/field_fence.hpp"
 #include "parkbot/comms/vehicle/mav_enums.hpp"
@@ -9,6 +10,8 @@
 #include "parkbot/mission/mission_state_machine.hpp"
 
 #include <QElapsedTimer>
+
+#include <utility>
 
 namespace parkbot::comms::station {
 
@@ -25,11 +28,17 @@ constexpr double kDigestWait_s = 30.0;
 
 RunController::RunController(QObject* parent)
     : QObject(parent)
+    , copyPlanner_(new RobotCopyPlanner(this))
 {
     clock_.start();
+    connect(copyPlanner_, &RobotCopyPlanner::planned, this,
+            [this](quint64, const std::shared_ptr<const RobotCopy>& copy) { take(*copy, jobKey_); });
 }
 
-RunController::~RunController() = default;
+RunController::~RunController()
+{
+    delete copyPlanner_; // waits for a plan under way, before the members it reports to go
+}
 
 void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession* v)
 {
@@ -88,33 +97,75 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
                                   });
 }
 
+QString RunController::planKey(const Field& field, const planning::PlannerParams& params)
+{
+    QString key = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {field}));
+    for (const auto& [name, value] : vehicle::plannerParameterValues(params))
+        key += QStringLiteral("\n%1=%2").arg(QString::fromStdString(name)).arg(double(value), 0, 'g', 9);
+    return key;
+}
+
 bool RunController::setField(const Field& field, const planning::PlannerParams& params, QString* error)
 {
+    copyPlanner_->cancel(); // this one is newer
+    const QString key = planKey(field, params);
     try {
-        Field robotField = vehicle::fieldAsTheRobotSeesIt(field);
-        const planning::PlannerParams robotParams = vehicle::asSentOverMavlink(params);
-        auto plan = std::make_unique<planning::CoveragePlan>(planning::planCoverage(robotField, robotParams));
-        plannedField_ = std::move(robotField);
-        plannedParams_ = robotParams;
-        field_ = field;
-        params_ = params;
-        plan_ = std::move(plan);
-        setUploaded(false, false);
-        emit fieldLoadedChanged(true);
-        return true;
+        return take(planRobotCopy(field, params), key);
     } catch (const Error& e) {
         if (error)
             *error = QString::fromUtf8(e.what());
-        emit message(3, tr("Cannot plan %1: %2").arg(QString::fromStdString(field.name()), QString::fromUtf8(e.what())));
-        // The run drops what it held: the operator now sees a field or parameters the robot
-        // cannot run, and the old upload stayed Ready, so arm and start ran the old plan.
-        plan_.reset();
-        field_.reset();
-        plannedField_.reset();
-        setUploaded(false, false);
-        emit fieldLoadedChanged(false);
+        take(RobotCopy{field, params, std::nullopt, planning::PlannerParams{}, {}, QString::fromUtf8(e.what())}, key);
         return false;
     }
+}
+
+void RunController::planField(const Field& field, const planning::PlannerParams& params)
+{
+    const QString key = planKey(field, params);
+    if (copyPlanner_->busy() && key == jobKey_)
+        return;
+    if (field_ && key == fieldKey_) {
+        copyPlanner_->cancel(); // back to what the run holds: a plan under way is not wanted
+        if (std::exchange(uploadOwed_, false))
+            upload();
+        return;
+    }
+    jobKey_ = key;
+    setUploaded(false, false);
+    copyPlanner_->plan(field, params);
+}
+
+bool RunController::planningField() const { return copyPlanner_->busy(); }
+
+bool RunController::take(const RobotCopy& copy, const QString& key)
+{
+    const bool owed = std::exchange(uploadOwed_, false);
+    if (copy.plan && copy.field) {
+        plannedField_ = *copy.field;
+        plannedParams_ = copy.params;
+        field_ = copy.requestedField;
+        params_ = copy.requestedParams;
+        fieldKey_ = key;
+        plan_ = copy.plan;
+        setUploaded(false, false);
+        emit fieldLoadedChanged(true);
+        if (owed)
+            upload();
+        return true;
+    }
+    emit message(3, tr("Cannot plan %1: %2").arg(QString::fromStdString(copy.requestedField.name()), copy.error));
+    // The run drops what it held: the operator now sees a field or parameters the robot
+    // cannot run, and the old upload stayed Ready, so arm and start ran the old plan.
+    plan_.reset();
+    field_.reset();
+    plannedField_.reset();
+    fieldKey_.clear();
+    setUploaded(false, false);
+    emit fieldLoadedChanged(false);
+    emit fieldRefused(copy.error);
+    if (owed)
+        report(QStringLiteral("upload"), CommandState::Failed, 0, -1, tr("the field cannot be planned: %1").arg(copy.error));
+    return false;
 }
 
 QString RunController::stationDigest() const { return plan_ ? QString::fromStdString(plan_->report.digest) : QString(); }
@@ -138,6 +189,10 @@ void RunController::upload()
     const QString key = QStringLiteral("upload");
     if (!vehicle_ || !link_)
         return report(key, CommandState::Failed, 0, -1, tr("no robot connected"));
+    if (copyPlanner_->busy()) { // the field changed: its plan comes first
+        uploadOwed_ = true;
+        return report(key, CommandState::Pending, 0, -1, tr("planning the field first"));
+    }
     if (!field_ || !plan_)
         return report(key, CommandState::Failed, 0, -1, tr("no field loaded"));
     delete preparation_;

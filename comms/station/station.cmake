@@ -14,6 +14,8 @@ target_sources(parkbot_comms PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/robot_monitor.cpp
   ${_pb_station_inc}/readiness.hpp
   ${CMAKE_CURRENT_LIST_DIR}/readiness.cpp
+  ${_pb_station_inc}/robot_copy_planner.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/robot_copy_planner.cpp
   ${_pb_station_inc}/run_controller.hpp
   ${CMAKE_CURRENT_LIST_DIR}/run_controller.cpp
   ${_pb_station_inc}/demo_controller.hpp

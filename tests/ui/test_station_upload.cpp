@@ -8,6 +8,7 @@
 
 #include "parkbot/comms/station/live_station.hpp"
 #include "parkbot/comms/station/readiness.hpp"
+#include "parkbot/comms/station/robot_copy_planner.hpp"
 #include "parkbot/comms/station/run_controller.hpp"
 #include "parkbot/ui/livemap/coverage_layer.hpp"
 #include "parkbot/ui/livemap/message_log_model.hpp"
@@ -25,6 +26,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTest>
 
 #include <cmath>
@@ -39,6 +41,7 @@ private slots:
     void regressionUploadSendsWhatTheDeskPlanned();
     void regressionParametersChangedDuringARunReachTheNextUpload();
     void regressionParametersTheRobotCannotRunLeaveNothingToRun();
+    void regressionTheRobotsCopyIsPlannedOffTheGuiThread();
 
 private:
     QTemporaryDir dir_;
@@ -127,7 +130,7 @@ void TestStationUpload::regressionUploadSendsWhatTheDeskPlanned()
     QVERIFY(robotValues->isEnabled());
     QTest::mouseClick(robotValues, Qt::LeftButton);
     QVERIFY(std::abs(desk().cell_m - 0.27) < 1e-9);
-    QVERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
+    QTRY_VERIFY(std::abs(run.plannedParams().cell_m - 0.27) < 1e-6);
     QCOMPARE(run.stationDigest(), atDefaults);
     QVERIFY(!robotValues->isEnabled());
 
@@ -176,6 +179,20 @@ void TestStationUpload::regressionParametersChangedDuringARunReachTheNextUpload(
     QTRY_VERIFY_WITH_TIMEOUT(live.run().fieldUploaded(), 30000);
     QCOMPARE(coverage->coveredCells(), std::size_t(0));
     QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.32) < 1e-6);
+
+    // Upload pressed while the robot's copy of a change is still being planned waits for it,
+    // and sends the new plan (not the one the run held when the button was pressed).
+    QSignalSpy commands(&live.run(), &comms::station::RunController::commandChanged);
+    QTest::keyClick(cell, Qt::Key_Up); // 0.32 -> 0.37 m
+    QVERIFY(live.run().planningField());
+    live.run().upload();
+    QVERIFY(!commands.isEmpty());
+    QCOMPARE(commands.first().at(0).toString(), QStringLiteral("upload"));
+    QCOMPARE(commands.first().at(1).toInt(), int(comms::station::RunController::CommandState::Pending));
+    QCOMPARE(commands.first().at(4).toString(), QStringLiteral("planning the field first"));
+    QTRY_VERIFY_WITH_TIMEOUT(live.run().fieldUploaded(), 30000);
+    QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.37) < 1e-6);
+    QCOMPARE(commands.last().at(1).toInt(), int(comms::station::RunController::CommandState::Acknowledged));
 }
 
 // Parameters the robot cannot plan with left the run holding the old plan (and an upload of it
@@ -202,6 +219,48 @@ void TestStationUpload::regressionParametersTheRobotCannotRunLeaveNothingToRun()
     // Back to the robot's values: the run holds the field again.
     QTest::mouseClick(s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton")), Qt::LeftButton);
     QTRY_VERIFY(run.hasField());
+}
+
+// The station planned the robot's copy of the field on the GUI thread at every edit and every
+// parameter step: seconds of a frozen window on a 50 ha field. It is planned on a thread of its
+// own; the window goes on (a timer keeps firing) and the run keeps the copy it had meanwhile.
+void TestStationUpload::regressionTheRobotsCopyIsPlannedOffTheGuiThread()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(s.openField(test::sharedData(QStringLiteral("fields/f2c-test.json")))); // 3.6 ha, 490 000 cells of 0.27 m
+    comms::station::RunController& run = s.live()->live().run();
+    QTRY_VERIFY_WITH_TIMEOUT(run.hasField() && !run.planningField(), 60000);
+    const QString before = run.stationDigest();
+    auto* cell = s.window()->findChild<QDoubleSpinBox*>(QStringLiteral("cellSpin"));
+    QVERIFY(cell);
+    cell->setFocus();
+    QTest::keyClick(cell, Qt::Key_Up); // 0.27 -> 0.32 m
+    QVERIFY(run.planningField());
+    QCOMPARE(run.stationDigest(), before); // the old copy until the new one is made
+    QVERIFY(!run.fieldUploaded());
+    int ticks = 0;
+    QTimer timer;
+    timer.setInterval(1);
+    connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
+    timer.start();
+    QTRY_VERIFY_WITH_TIMEOUT(!run.planningField(), 60000);
+    QVERIFY2(ticks > 0, "the event loop did not run while the robot's copy was planned");
+    QVERIFY(std::abs(run.plannedParams().cell_m - 0.32) < 1e-6);
+    QVERIFY(run.stationDigest() != before);
+    // The same plan the robot makes, as planned synchronously.
+    const comms::station::RobotCopy copy = comms::station::planRobotCopy(*run.plannedField(), s.planning()->params());
+    QCOMPARE(QString::fromStdString(copy.plan->report.digest), run.stationDigest());
+    QTRY_VERIFY(!s.planning()->robotPlanText().isEmpty());
+    // Steps faster than their plans: only the last one's plan is taken.
+    QTest::keyClick(cell, Qt::Key_Up);
+    QTest::keyClick(cell, Qt::Key_Up);
+    QTest::keyClick(cell, Qt::Key_Down); // 0.37 m
+    QTRY_VERIFY_WITH_TIMEOUT(!run.planningField(), 60000);
+    QVERIFY(std::abs(run.plannedParams().cell_m - 0.37) < 1e-6);
+    // Closed while a copy is being planned: the planner's thread ends before the station goes.
+    QTest::keyClick(cell, Qt::Key_Up);
+    QVERIFY(run.planningField());
 }
 
 QTEST_MAIN(TestStationUpload)

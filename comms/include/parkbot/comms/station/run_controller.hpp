@@ -39,6 +39,8 @@
 namespace parkbot::comms::station {
 
 class RobotPreparation;
+class RobotCopyPlanner;
+struct RobotCopy;
 
 /// Where trials go: begin returns the trial id (or throws parkbot::Error), end completes it.
 struct TrialRecordHooks {
@@ -64,7 +66,21 @@ public:
     /// The field to run and the planner parameters; plans the station's own copy. False (and
     /// *error) when the field cannot be planned.
     bool setField(const Field& field, const planning::PlannerParams& params, QString* error = nullptr);
+    /// As setField, with the robot's copy planned off this thread (the station's editor calls it
+    /// at every edit; on a 50 ha field planning takes seconds). The upload is undone at once;
+    /// the run keeps its old field until fieldLoadedChanged(true), or fieldRefused, says how the
+    /// plan went. An Upload pressed meanwhile waits for the plan. The field and parameters the
+    /// run holds already, or is planning already, change nothing. A newer call, or setField,
+    /// supersedes a plan still being made.
+    void planField(const Field& field, const planning::PlannerParams& params);
+    /// planField's plan is being made.
+    bool planningField() const;
     bool hasField() const { return field_.has_value(); }
+    /// What the robot would be sent: the field's GeoJSON and the PLAN_* values, as one text;
+    /// equal keys plan the same.
+    static QString planKey(const Field& field, const planning::PlannerParams& params);
+    /// planKey of the field and parameters the run holds ("" none).
+    QString fieldKey() const { return fieldKey_; }
     QString stationDigest() const;
     const planning::CoveragePlan* stationPlan() const { return plan_.get(); }
     /// The field and parameters stationPlan() was planned with: the field after the trip through
@@ -107,6 +123,8 @@ signals:
     void uploadStep(int step, const QString& name);
     /// setField() planned a field (true) or could not (false).
     void fieldLoadedChanged(bool loaded);
+    /// planField's field cannot be planned with its parameters: why (the run holds no field now).
+    void fieldRefused(const QString& error);
     void fieldUploadedChanged(bool uploaded);
     void digestsAgreeChanged(bool agree);
     void estopOwedChanged(bool owed);
@@ -124,6 +142,8 @@ private:
     void openTrial();
     void endTrial(const QString& outcome, const QString& error = {});
     void setUploaded(bool uploaded, bool agree);
+    /// The run's field becomes this copy (planned) or none (copy.error, said in the messages).
+    bool take(const RobotCopy& copy, const QString& key);
     void sendEStop();
     void setEStopOwed(bool owed);
     /// A robot STATUSTEXT "<command> refused: <reason>": the reason goes on that command's
@@ -151,7 +171,11 @@ private:
     QHash<QString, RobotReason> reasons_; ///< key -> the robot's last "refused:" text
     std::optional<Field> field_;
     planning::PlannerParams params_;
-    std::unique_ptr<planning::CoveragePlan> plan_;
+    QString fieldKey_;
+    std::shared_ptr<const planning::CoveragePlan> plan_;
+    RobotCopyPlanner* copyPlanner_ = nullptr;
+    QString jobKey_;          ///< planKey of the field copyPlanner_ is planning
+    bool uploadOwed_ = false; ///< Upload was pressed while the field was being planned
     std::optional<Field> plannedField_;
     planning::PlannerParams plannedParams_;
     RobotPreparation* preparation_ = nullptr;
