@@ -519,6 +519,14 @@
         <source>Plan no longer on the robot: %1</source>
         <translation>Plan nicht mehr auf dem Roboter: %1</translation>
     </message>
+    <message>
+        <source>the field cannot be planned: %1</source>
+        <translation>das Feld lässt sich nicht planen: %1</translation>
+    </message>
+    <message>
+        <source>planning the field first</source>
+        <translation>das Feld wird zuerst geplant</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::Station</name>
@@ -1252,10 +1260,6 @@ Verworfen: %3 · %4</translation>
         <translation>Die Bürste schalten: 1 s gedrückt halten</translation>
     </message>
     <message>
-        <source>The last outcome of this command</source>
-        <translation>Das letzte Ergebnis dieses Befehls</translation>
-    </message>
-    <message>
         <source>… pending, attempt %1: %2</source>
         <translation>… ausstehend, Versuch %1: %2</translation>
     </message>
@@ -1282,6 +1286,54 @@ Verworfen: %3 · %4</translation>
     <message>
         <source>End the mission; the robot stops and disarms: press and hold 1 s</source>
         <translation>Die Mission beenden; der Roboter hält an und wird entschärft: 1 s gedrückt halten</translation>
+    </message>
+    <message>
+        <source>E-stop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Scharfschalten</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Clear e-stop</source>
+        <translation>Not-Halt aufheben</translation>
+    </message>
+    <message>
+        <source>Rake cycle</source>
+        <translation>Harkenzyklus</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Bürste</translation>
+    </message>
+    <message>
+        <source>No command sent yet.</source>
+        <translation>Noch kein Befehl gesendet.</translation>
+    </message>
+    <message>
+        <source>The answers to the last two commands, newest first; each button&apos;s tooltip has its own</source>
+        <translation>Die Antworten auf die letzten zwei Befehle, die neueste zuerst; jeder Knopf hat seine im Tooltip</translation>
+    </message>
+    <message>
+        <source>Last: %1</source>
+        <translation>Zuletzt: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

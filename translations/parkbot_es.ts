@@ -519,6 +519,14 @@
         <source>Plan no longer on the robot: %1</source>
         <translation>El plan ya no está en el robot: %1</translation>
     </message>
+    <message>
+        <source>the field cannot be planned: %1</source>
+        <translation>el campo no se puede planificar: %1</translation>
+    </message>
+    <message>
+        <source>planning the field first</source>
+        <translation>planificando primero el campo</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::Station</name>
@@ -1229,7 +1237,7 @@ Descartados: %3 · %4</translation>
     </message>
     <message>
         <source>Clear e-stop (hold)</source>
-        <translation>Desactivar parada de emergencia (mantener)</translation>
+        <translation>Liberar parada (mantener)</translation>
     </message>
     <message>
         <source>Release a latched e-stop (the robot goes to idle): press and hold 1 s</source>
@@ -1237,7 +1245,7 @@ Descartados: %3 · %4</translation>
     </message>
     <message>
         <source>Rake cycle (hold)</source>
-        <translation>Ciclo de rastrillo (mantener)</translation>
+        <translation>Rastrillar (mantener)</translation>
     </message>
     <message>
         <source>Run one pickup cycle: press and hold 1 s</source>
@@ -1250,10 +1258,6 @@ Descartados: %3 · %4</translation>
     <message>
         <source>Switch the brush: press and hold 1 s</source>
         <translation>Conmutar el cepillo: mantenga pulsado 1 s</translation>
-    </message>
-    <message>
-        <source>The last outcome of this command</source>
-        <translation>El último resultado de esta orden</translation>
     </message>
     <message>
         <source>… pending, attempt %1: %2</source>
@@ -1282,6 +1286,54 @@ Descartados: %3 · %4</translation>
     <message>
         <source>End the mission; the robot stops and disarms: press and hold 1 s</source>
         <translation>Terminar la misión; el robot se detiene y se desarma: mantenga pulsado 1 s</translation>
+    </message>
+    <message>
+        <source>E-stop</source>
+        <translation>Parada de emergencia</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Armar</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Iniciar</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Abortar</translation>
+    </message>
+    <message>
+        <source>Clear e-stop</source>
+        <translation>Liberar parada</translation>
+    </message>
+    <message>
+        <source>Rake cycle</source>
+        <translation>Ciclo de rastrillo</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Cepillo</translation>
+    </message>
+    <message>
+        <source>No command sent yet.</source>
+        <translation>Aún no se ha enviado ninguna orden.</translation>
+    </message>
+    <message>
+        <source>The answers to the last two commands, newest first; each button&apos;s tooltip has its own</source>
+        <translation>Las respuestas a las dos últimas órdenes, la más reciente primero; cada botón tiene la suya en su descripción emergente</translation>
+    </message>
+    <message>
+        <source>Last: %1</source>
+        <translation>Último: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

@@ -84,6 +84,7 @@ private slots:
     void regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost();
     void regressionTheFixBadgeIsAsTallAsItsLines();
     void regressionAbortIsAHold();
+    void regressionEveryCommandFitsASmallScreensDock();
     void connectionRemembersUrlsAndRefusesBadOnes();
     void supervisesTheRealRobot();
     void demoRunsAndRecordsItsTrial();
@@ -128,6 +129,61 @@ void TestStationLive::regressionAbortIsAHold()
     QCOMPARE(aborted.count(), 0);
     holdButton(abort, 1200);
     QCOMPARE(aborted.count(), 1);
+}
+
+// At 1366 x 768 the station's Commands dock is about 170 px tall: with one command a row (and a
+// second e-stop above them) Start, Pause and Abort were below its edge. Three a row, the
+// window's e-stop only, and one answers line: all nine and the last two answers fit.
+void TestStationLive::regressionEveryCommandFitsASmallScreensDock()
+{
+    ui::live::CommandPanel panel;
+    panel.setEStopInWindow(true);
+    panel.resize(460, 170);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(!panel.estopButton()->isVisible());
+    QCOMPARE(panel.answersText(), QStringLiteral("No command sent yet."));
+    panel.showCommand(QStringLiteral("arm"), int(RunController::CommandState::Acknowledged), 1, 7, QStringLiteral("accepted"));
+    panel.showCommand(QStringLiteral("start"), int(RunController::CommandState::Failed), 1, -1, QStringLiteral("no RTK fix"));
+    QCoreApplication::processEvents();
+    QVERIFY2(panel.answersText().startsWith(QStringLiteral("Start: \u2716 failed: no RTK fix")), qPrintable(panel.answersText()));
+    QVERIFY2(panel.answersText().contains(QStringLiteral("\nArm: \u2714 acknowledged in 7 ms")), qPrintable(panel.answersText()));
+    QVERIFY(panel.outcomeText(QStringLiteral("start")).startsWith(QStringLiteral("\u2716 failed")));
+    QVERIFY(panel.button(QStringLiteral("start"))->toolTip().contains(QStringLiteral("no RTK fix")));
+    QCOMPARE(panel.outcomeText(QStringLiteral("pause")), QStringLiteral("\u2014"));
+    const QStringList keys{QStringLiteral("upload"), QStringLiteral("arm"),         QStringLiteral("start"),
+                           QStringLiteral("pause"),  QStringLiteral("resume"),      QStringLiteral("abort"),
+                           QStringLiteral("reset-estop"), QStringLiteral("rake"),   QStringLiteral("brush")};
+    const auto check = [&](const char* where) {
+        QCoreApplication::processEvents();
+        const QRect inside = panel.rect();
+        for (const QString& key : keys) {
+            const QPushButton* b = panel.button(key);
+            QVERIFY(b);
+            QVERIFY2(inside.contains(b->geometry()), qPrintable(QStringLiteral("%1: %2 at %3,%4 %5x%6 in %7x%8").arg(where, key)
+                                                                    .arg(b->x()).arg(b->y()).arg(b->width()).arg(b->height())
+                                                                    .arg(inside.width()).arg(inside.height())));
+            // Its words are not clipped (a narrower dock, or longer words, takes fewer columns).
+            QVERIFY2(b->width() >= b->fontMetrics().horizontalAdvance(b->text()),
+                     qPrintable(QStringLiteral("%1: %2 is %3 px for %4 px of words").arg(where, key).arg(b->width())
+                                    .arg(b->fontMetrics().horizontalAdvance(b->text()))));
+        }
+    };
+    check("460 x 170");
+    auto* answers = panel.findChild<QLabel*>(QStringLiteral("commandAnswers"));
+    QVERIFY(answers);
+    QVERIFY2(answers->geometry().bottom() <= panel.rect().bottom(),
+             qPrintable(QStringLiteral("answers end at %1 of %2").arg(answers->geometry().bottom()).arg(panel.rect().bottom())));
+    panel.resize(380, 400); // two columns
+    check("380 x 400");
+    QCOMPARE(panel.button(QStringLiteral("arm"))->y(), panel.button(QStringLiteral("upload"))->y());
+    QVERIFY(panel.button(QStringLiteral("start"))->y() > panel.button(QStringLiteral("upload"))->y());
+    panel.resize(200, 500); // one
+    check("200 x 500");
+    QVERIFY(panel.button(QStringLiteral("arm"))->y() > panel.button(QStringLiteral("upload"))->y());
+    panel.resize(460, 170);
+    check("460 x 170 again");
+    QCOMPARE(panel.button(QStringLiteral("start"))->y(), panel.button(QStringLiteral("upload"))->y());
 }
 
 // Found in an audit: through a 100 s outage the panel kept a green "RTK FIXED 16 sats", "running

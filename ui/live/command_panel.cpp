@@ -9,9 +9,12 @@
 
 #include <QGridLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QShortcut>
 #include <QTime>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace parkbot::ui::live {
 
@@ -41,10 +44,7 @@ CommandPanel::CommandPanel(QWidget* parent)
     shortcut_->setAutoRepeat(false);
     connect(shortcut_, &QShortcut::activated, this, &CommandPanel::estopRequested);
     outer->addWidget(estop_);
-    auto* estopOutcome = new QLabel(this);
-    estopOutcome->setWordWrap(true);
-    outcomes_.insert(QStringLiteral("estop"), estopOutcome);
-    outer->addWidget(estopOutcome);
+    names_.insert(QStringLiteral("estop"), tr("E-stop"));
 
     latched_ = new QLabel(tr("⚠ E-STOP LATCHED — hold “Clear e-stop” to release"), this);
     latched_->setAutoFillBackground(true);
@@ -61,22 +61,34 @@ CommandPanel::CommandPanel(QWidget* parent)
     latched_->hide();
     outer->addWidget(latched_);
 
+    // Up to three buttons a row (as many as their words fit: reflow()) and one line of answers
+    // below them: all nine commands fit the Commands dock of a 1366 x 768 screen (one per row
+    // with its outcome beside it, Start, Pause and Abort were below the dock's edge).
     grid_ = new QGridLayout;
+    grid_->setSpacing(4);
     outer->addLayout(grid_);
     const auto hold = [this](const QString& text) { return new HoldButton(text, this); };
-    addCommand(QStringLiteral("upload"), new QPushButton(tr("Upload field"), this),
-               tr("Send the planner parameters and the field, and check the robot's plan digest"), 0, 0);
-    addCommand(QStringLiteral("arm"), hold(tr("Arm (hold)")), tr("Arm the robot: press and hold 1 s"), 1, 0);
-    addCommand(QStringLiteral("start"), hold(tr("Start (hold)")), tr("Start the mission: press and hold 1 s"), 2, 0);
-    addCommand(QStringLiteral("pause"), new QPushButton(tr("Pause"), this), tr("Stop where it is; resume later"), 3, 0);
-    addCommand(QStringLiteral("resume"), hold(tr("Resume (hold)")), tr("Continue the mission: press and hold 1 s"), 4, 0);
+    addCommand(QStringLiteral("upload"), new QPushButton(tr("Upload field"), this), tr("Upload field"),
+               tr("Send the planner parameters and the field, and check the robot's plan digest"));
+    addCommand(QStringLiteral("arm"), hold(tr("Arm (hold)")), tr("Arm"), tr("Arm the robot: press and hold 1 s"));
+    addCommand(QStringLiteral("start"), hold(tr("Start (hold)")), tr("Start"), tr("Start the mission: press and hold 1 s"));
+    addCommand(QStringLiteral("pause"), new QPushButton(tr("Pause"), this), tr("Pause"), tr("Stop where it is; resume later"));
+    addCommand(QStringLiteral("resume"), hold(tr("Resume (hold)")), tr("Resume"), tr("Continue the mission: press and hold 1 s"));
     // A hold, as every command that ends or restarts a mission: one stray click ended a trial.
-    addCommand(QStringLiteral("abort"), hold(tr("Abort (hold)")), tr("End the mission; the robot stops and disarms: press and hold 1 s"), 5, 0);
-    addCommand(QStringLiteral("reset-estop"), hold(tr("Clear e-stop (hold)")),
-               tr("Release a latched e-stop (the robot goes to idle): press and hold 1 s"), 6, 0);
-    addCommand(QStringLiteral("rake"), hold(tr("Rake cycle (hold)")), tr("Run one pickup cycle: press and hold 1 s"), 7, 0);
-    addCommand(QStringLiteral("brush"), hold(tr("Brush on/off (hold)")), tr("Switch the brush: press and hold 1 s"), 8, 0);
-    grid_->setColumnStretch(1, 1);
+    addCommand(QStringLiteral("abort"), hold(tr("Abort (hold)")), tr("Abort"),
+               tr("End the mission; the robot stops and disarms: press and hold 1 s"));
+    addCommand(QStringLiteral("reset-estop"), hold(tr("Clear e-stop (hold)")), tr("Clear e-stop"),
+               tr("Release a latched e-stop (the robot goes to idle): press and hold 1 s"));
+    addCommand(QStringLiteral("rake"), hold(tr("Rake cycle (hold)")), tr("Rake cycle"), tr("Run one pickup cycle: press and hold 1 s"));
+    addCommand(QStringLiteral("brush"), hold(tr("Brush on/off (hold)")), tr("Brush"), tr("Switch the brush: press and hold 1 s"));
+    reflow();
+
+    answers_ = new QLabel(tr("No command sent yet."), this);
+    answers_->setObjectName(QStringLiteral("commandAnswers"));
+    answers_->setWordWrap(true);
+    answers_->setToolTip(tr("The answers to the last two commands, newest first; each button's tooltip has its own"));
+    outer->addWidget(answers_);
+    outer->addStretch(1);
 
     const auto confirmedOrClicked = [this](const QString& key, auto signal) {
         QPushButton* b = buttons_.value(key);
@@ -99,22 +111,20 @@ CommandPanel::CommandPanel(QWidget* parent)
     });
 }
 
-QPushButton* CommandPanel::addCommand(const QString& key, QPushButton* b, const QString& tip, int row, int column)
+QPushButton* CommandPanel::addCommand(const QString& key, QPushButton* b, const QString& name, const QString& tip)
 {
-    QFont f = font();
-    f.setPointSizeF(f.pointSizeF() * 1.2);
+    QFont f = font(); // bold at the normal size: three a row fit a 460 px dock
     f.setBold(true);
     b->setFont(f);
     b->setMinimumHeight(40);
+    // The panel, not the button's words, sets the width: reflow() picks the columns they fit.
+    b->setSizePolicy(QSizePolicy::Ignored, b->sizePolicy().verticalPolicy());
     b->setToolTip(tip);
     b->setObjectName(key + QStringLiteral("Button"));
-    auto* outcome = new QLabel(QStringLiteral("\u2014"), this);
-    outcome->setWordWrap(true);
-    outcome->setToolTip(tr("The last outcome of this command"));
-    grid_->addWidget(b, row, column);
-    grid_->addWidget(outcome, row, column + 1);
+    order_ << key; // reflow() puts it in the grid
     buttons_.insert(key, b);
-    outcomes_.insert(key, outcome);
+    names_.insert(key, name);
+    tips_.insert(key, tip);
     return b;
 }
 
@@ -133,27 +143,50 @@ void CommandPanel::attach(RunController* run)
     connect(run, &RunController::commandChanged, this, &CommandPanel::showCommand);
 }
 
-QString CommandPanel::outcomeText(const QString& key) const
+QString CommandPanel::outcomeText(const QString& key) const { return outcomes_.value(key, QStringLiteral("\u2014")); }
+
+QString CommandPanel::answersText() const { return answers_->text(); }
+
+void CommandPanel::setEStopInWindow(bool inWindow)
 {
-    const QLabel* l = outcomes_.value(key);
-    return l ? l->text() : QString();
+    // The window's e-stop (and F1) is always visible; a second one here took the room of a
+    // row of run commands.
+    estop_->setVisible(!inWindow);
 }
 
-void CommandPanel::setCompactEStop(bool compact)
+void CommandPanel::resizeEvent(QResizeEvent* e)
 {
-    QFont f = font();
-    f.setPointSizeF(f.pointSizeF() * (compact ? 1.3 : 2.0));
-    f.setBold(true);
-    estop_->setFont(f);
-    estop_->setMinimumHeight(compact ? 44 : 72);
+    QFrame::resizeEvent(e);
+    reflow();
+}
+
+void CommandPanel::reflow()
+{
+    int widest = 0; // the words and a little room (the style's full padding took a column at 460 px)
+    for (const QString& key : order_) {
+        const QPushButton* b = buttons_.value(key);
+        widest = std::max(widest, b->fontMetrics().horizontalAdvance(b->text()) + 2 * b->fontMetrics().averageCharWidth());
+    }
+    const QMargins m = layout()->contentsMargins();
+    const int spacing = std::max(0, grid_->horizontalSpacing());
+    const int room = width() - m.left() - m.right();
+    const int columns = std::clamp((room + spacing) / std::max(1, widest + spacing), 1, 3);
+    if (columns == columns_)
+        return;
+    columns_ = columns;
+    for (const QString& key : order_)
+        grid_->removeWidget(buttons_.value(key));
+    for (int i = 0; i < order_.size(); ++i)
+        grid_->addWidget(buttons_.value(order_[i]), i / columns, i % columns);
+    for (int c = 0; c < 3; ++c)
+        grid_->setColumnStretch(c, c < columns ? 1 : 0);
 }
 
 bool CommandPanel::estopLatchedShown() const { return !latched_->isHidden(); }
 
 void CommandPanel::showCommand(const QString& key, int state, int attempts, double latency_ms, const QString& detail)
 {
-    QLabel* l = outcomes_.value(key);
-    if (!l)
+    if (!names_.contains(key))
         return;
     QString text;
     switch (static_cast<RunController::CommandState>(state)) {
@@ -171,8 +204,17 @@ void CommandPanel::showCommand(const QString& key, int state, int attempts, doub
     // When it was answered: an outcome from an hour ago looked like the answer to this press.
     if (static_cast<RunController::CommandState>(state) != RunController::CommandState::Pending)
         text += QStringLiteral(" (%1)").arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")));
-    l->setText(text);
-    l->setToolTip(text);
+    outcomes_.insert(key, text);
+    if (QPushButton* b = buttons_.value(key))
+        b->setToolTip(tips_.value(key) + QLatin1Char('\n') + tr("Last: %1").arg(text));
+    answerOrder_.removeAll(key);
+    answerOrder_.prepend(key);
+    while (answerOrder_.size() > 2)
+        answerOrder_.removeLast();
+    QStringList lines;
+    for (const QString& k : answerOrder_)
+        lines << tr("%1: %2").arg(names_.value(k, k), outcomes_.value(k));
+    answers_->setText(lines.join(QLatin1Char('\n')));
 }
 
 void CommandPanel::setMissionState(int state)

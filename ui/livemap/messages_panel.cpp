@@ -147,26 +147,26 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     filters->addWidget(textBox_, 1);
     layout->addLayout(filters);
 
-    auto* badgeRow = new QHBoxLayout;
     badge_ = new QLabel(this);
     badge_->setObjectName(QStringLiteral("messagesBadge"));
     badge_->setWordWrap(true);
     badge_->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: black; border: 2px solid #b71c1c; border-radius: 4px; padding: 3px; font-weight: bold; }"));
     badge_->setVisible(false);
-    badgeRow->addWidget(badge_, 1);
+    layout->addWidget(badge_);
+    // The buttons share the filters' row: a row of their own (with the badge) took one of the
+    // two or three message rows a 768 px screen's dock shows.
     // Reading back stops the list following new messages; this says that some came, and goes
     // back to them (the audit's list sat two minutes behind without a hint).
     newestButton_ = new QPushButton(this);
     newestButton_->setObjectName(QStringLiteral("showNewestMessages"));
     newestButton_->setToolTip(tr("Scroll to the newest message and follow new ones again"));
     newestButton_->setVisible(false);
-    badgeRow->addWidget(newestButton_);
+    filters->addWidget(newestButton_);
     ackButton_ = new QPushButton(tr("Mark all seen"), this);
     ackButton_->setObjectName(QStringLiteral("acknowledgeMessages"));
     ackButton_->setToolTip(tr("Count every important message as seen"));
     ackButton_->setEnabled(false);
-    badgeRow->addWidget(ackButton_);
-    layout->addLayout(badgeRow);
+    filters->addWidget(ackButton_);
 
     view_ = new QTreeView(this);
     view_->setObjectName(QStringLiteral("messagesView"));
