@@ -437,8 +437,13 @@ void Station::arrangeDocks()
     // and the planning results fit at 460 px; the field check and camera at 300.
     window_->resizeDocks({problems, planning}, {300, 470}, Qt::Horizontal);
     window_->resizeDocks({dock("dockMessages")}, {130}, Qt::Vertical);
-    // The commands get room for the e-stop and upload, arm, start and pause at 768 px.
-    window_->resizeDocks({planning, commands}, {520, 340}, Qt::Vertical);
+    // Supervising, the commands get room for all nine buttons and their answers at 768 px;
+    // at the desk (no robot yet) the planning panel takes more of it.
+    window_->resizeDocks({planning, commands}, {supervising() ? 470 : 640, 300}, Qt::Vertical);
+    // Supervising, the camera's frames, chart and detections matter more than the field check
+    // (the chart was cut at 768 px under a field check mostly empty).
+    if (supervising())
+        window_->resizeDocks({problems, camera}, {150, 600}, Qt::Vertical);
     window_->keepDockTabTitlesWhole();
 }
 

@@ -88,6 +88,7 @@ private slots:
     void regressionADrawnFieldPlansAsItsSavedFile();
     void regressionARestoredWindowIsWhollyOnTheScreen();
     void regressionSupervisingShowsTheStatusTab();
+    void regressionSupervisingGivesTheCameraTheLeftColumn();
     void resetPanelLayoutBringsEveryPanelBack();
 
 private:
@@ -473,6 +474,22 @@ void TestStationWindow::regressionSupervisingShowsTheStatusTab()
     QVERIFY2(s.window()->tabifiedDockWidgets(status).contains(planning), "status and planning are not tabs of one dock area");
     QTRY_VERIFY(status->isVisible());
     QVERIFY(planning->visibleRegion().isEmpty());
+}
+
+// At 768 px the camera's chart was cut under a field check mostly empty while the robot ran.
+// Supervising, the default layout gives the camera most of the left column.
+void TestStationWindow::regressionSupervisingGivesTheCameraTheLeftColumn()
+{
+    station::StationOptions o = options();
+    o.linkUrl = QStringLiteral("udp://:%1").arg(comms::link::UdpTransport::freeLoopbackPort());
+    station::Station s(o);
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    auto* camera = s.window()->findChild<QDockWidget*>(QStringLiteral("dockCamera"));
+    auto* problems = s.window()->findChild<QDockWidget*>(QStringLiteral("dockProblems"));
+    QVERIFY(camera && problems);
+    QTRY_VERIFY2(camera->height() > 2 * problems->height(),
+                 qPrintable(QStringLiteral("camera %1 px, field check %2 px").arg(camera->height()).arg(problems->height())));
 }
 
 // Found in an audit: eight quick clicks on docks' close buttons closed every panel on the right,
