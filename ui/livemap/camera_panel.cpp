@@ -162,6 +162,7 @@ CameraPanel::CameraPanel(QWidget* parent)
         s->attachAxis(axisX_);
         s->attachAxis(axisY_);
     }
+    segments_.push_back({frameSeries_, averageSeries_});
     frameThresholdLabel_ = new QGraphicsSimpleTextItem(chart_);
     triggerThresholdLabel_ = new QGraphicsSimpleTextItem(chart_);
     for (QGraphicsSimpleTextItem* t : {frameThresholdLabel_, triggerThresholdLabel_}) {
@@ -293,21 +294,36 @@ void CameraPanel::flushSeries()
     dirty_ = false;
     const double tEnd = frames_.empty() ? window_s_ : std::max(window_s_, frames_.back().t_s);
     const double tStart = tEnd - window_s_;
-    QList<QPointF> p, ma;
-    p.reserve(static_cast<qsizetype>(frames_.size()));
-    ma.reserve(static_cast<qsizetype>(frames_.size()));
+    // A line across an outage read as frames that were seen: each run of frames is a segment.
+    std::vector<QList<QPointF>> p, ma;
+    double last_s = -1e300;
     for (const Frame& f : frames_) {
         if (f.t_s < tStart)
             continue;
-        p.append({f.t_s, f.p});
-        ma.append({f.t_s, f.movingAverage});
+        if (p.empty() || f.t_s - last_s > kGap_s) {
+            if (p.size() == kMaxSegments) { // join the two oldest runs, keep the rest apart
+                p[0].append(p[1]);
+                ma[0].append(ma[1]);
+                p.erase(p.begin() + 1);
+                ma.erase(ma.begin() + 1);
+            }
+            p.emplace_back();
+            ma.emplace_back();
+        }
+        last_s = f.t_s;
+        p.back().append({f.t_s, f.p});
+        ma.back().append({f.t_s, f.movingAverage});
     }
+    for (std::size_t k = 0; k < std::max(p.size(), segments_.size()); ++k) {
+        Segment& seg = segment(k);
+        seg.p->replace(k < p.size() ? p[k] : QList<QPointF>{});
+        seg.ma->replace(k < ma.size() ? ma[k] : QList<QPointF>{});
+    }
+    segmentsShown_ = p.size();
     QList<QPointF> trig;
     for (const QPointF& t : triggerPoints_)
         if (t.x() >= tStart)
             trig.append(t);
-    frameSeries_->replace(p);
-    averageSeries_->replace(ma);
     triggerSeries_->replace(trig);
     const auto& par = rule_.parameters();
     frameThreshold_->replace(QList<QPointF>{{tStart, par.frameThreshold}, {tEnd, par.frameThreshold}});
@@ -323,6 +339,24 @@ void CameraPanel::flushSeries()
                               .arg(decimal(par.triggerAbove, 2)));
     }
     updateCaption();
+}
+
+CameraPanel::Segment& CameraPanel::segment(std::size_t k)
+{
+    while (segments_.size() <= k) {
+        Segment seg{new QLineSeries, new QLineSeries};
+        seg.p->setPen(frameSeries_->pen());
+        seg.ma->setPen(averageSeries_->pen());
+        // Under the trigger markers, as the first segment's lines are.
+        chart_->removeSeries(triggerSeries_);
+        for (QXYSeries* x : std::initializer_list<QXYSeries*>{seg.p, seg.ma, triggerSeries_}) {
+            chart_->addSeries(x);
+            x->attachAxis(axisX_);
+            x->attachAxis(axisY_);
+        }
+        segments_.push_back(seg);
+    }
+    return segments_[k];
 }
 
 void CameraPanel::placeThresholdLabels()

@@ -58,8 +58,15 @@ public:
     const perception::FrameDecision& latestDecision() const { return latest_; }
     int detectionCount() const;
 
+    /// The oldest run of frames in the window (the only one without a gap).
     QLineSeries* frameSeries() const { return frameSeries_; }
     QLineSeries* movingAverageSeries() const { return averageSeries_; }
+    /// Frames further apart than kGap_s (robot time: a link outage, frames not sent) are not
+    /// joined by a line: each run of frames is a segment of its own, oldest first.
+    static constexpr double kGap_s = 1.0;
+    std::size_t frameSegmentCount() const { return segmentsShown_; }
+    QLineSeries* frameSegment(std::size_t k) const { return k < segments_.size() ? segments_[k].p : nullptr; }
+    QLineSeries* movingAverageSegment(std::size_t k) const { return k < segments_.size() ? segments_[k].ma : nullptr; }
     QScatterSeries* triggerSeries() const { return triggerSeries_; }
     QValueAxis* timeAxis() const { return axisX_; }
     QTreeWidget* detectionList() const { return list_; }
@@ -122,6 +129,15 @@ private:
     QValueAxis* axisY_ = nullptr;
     QLineSeries* frameSeries_ = nullptr;
     QLineSeries* averageSeries_ = nullptr;
+    struct Segment {
+        QLineSeries* p = nullptr;
+        QLineSeries* ma = nullptr;
+    };
+    std::vector<Segment> segments_; ///< [0] = frameSeries_, averageSeries_; more made on demand
+    std::size_t segmentsShown_ = 0;
+    static constexpr std::size_t kMaxSegments = 16; ///< more runs in the window: the oldest are joined
+    /// Segment k, made (with the first one's pens, on the axes) when it is the first time.
+    Segment& segment(std::size_t k);
     QLineSeries* frameThreshold_ = nullptr;
     QLineSeries* triggerThreshold_ = nullptr;
     QScatterSeries* triggerSeries_ = nullptr;

@@ -1,0 +1,81 @@
+// The live camera panel's chart of p(trash) per frame (ui/livemap CameraPanel): runs of frames
+// apart by more than CameraPanel::kGap_s of robot time are drawn as separate segments.
+#include "parkbot/ui/livemap/camera_panel.hpp"
+
+#include <QLineSeries>
+#include <QTest>
+
+#include <random>
+
+using namespace parkbot;
+using parkbot::ui::livemap::CameraPanel;
+
+class TestCameraPanel : public QObject {
+    Q_OBJECT
+private slots:
+    void regressionAGapInTheFramesIsNotJoinedByALine();
+    void manyGapsKeepTheNewestRunsApart();
+};
+
+// Regression: the chart joined the frame before a link outage to the first one after it with a
+// straight line (Qt 6.4's QLineSeries draws no gaps), which read as frames seen in between.
+void TestCameraPanel::regressionAGapInTheFramesIsNotJoinedByALine()
+{
+    CameraPanel panel;
+    panel.resize(360, 700);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 0.4);
+    // 5 s at 20 frames/s, 4 s of nothing (frames lost), 5 s more; then the same with gaps a
+    // lossy radio leaves (0.3 s), which stay joined.
+    for (int k = 0; k < 100; ++k)
+        panel.addFrameVerdict(200.0 + k * 0.05, u(rng));
+    for (int k = 0; k < 100; ++k)
+        panel.addFrameVerdict(209.0 + k * 0.05, u(rng));
+    for (int k = 0; k < 10; ++k)
+        panel.addFrameVerdict(214.3 + k * 0.3, u(rng));
+    panel.flushSeries();
+    QCOMPARE(panel.frameSegmentCount(), std::size_t(2));
+    const QLineSeries* before = panel.frameSegment(0);
+    const QLineSeries* after = panel.frameSegment(1);
+    QVERIFY(before && after);
+    QCOMPARE(before->count(), 100);
+    QCOMPARE(after->count(), 110);
+    QVERIFY(before->points().constLast().x() < 205.0);
+    QVERIFY(after->points().constFirst().x() >= 209.0);
+    QCOMPARE(panel.movingAverageSegment(1)->count(), 110);
+    QCOMPARE(before->pen(), panel.frameSeries()->pen());
+    QCOMPARE(after->pen(), panel.frameSeries()->pen());
+    // No gap in the window any more: one segment, the other one emptied.
+    for (int k = 0; k < 1400; ++k)
+        panel.addFrameVerdict(218.0 + k * 0.05, u(rng));
+    panel.flushSeries();
+    QCOMPARE(panel.frameSegmentCount(), std::size_t(1));
+    QCOMPARE(panel.frameSegment(1)->count(), 0);
+    QVERIFY(panel.frameSeries()->count() > 0);
+}
+
+void TestCameraPanel::manyGapsKeepTheNewestRunsApart()
+{
+    CameraPanel panel;
+    // 20 runs of 5 frames, 1.05 s apart, all in the 30 s window: beyond the 16 segments the
+    // oldest runs are joined, the newest stay apart.
+    const double start = 1000.0;
+    for (int run = 0; run < 20; ++run)
+        for (int k = 0; k < 5; ++k)
+            panel.addFrameVerdict(start + run * 1.25 + k * 0.05, 0.2);
+    panel.flushSeries();
+    QCOMPARE(panel.frameSegmentCount(), std::size_t(16));
+    std::size_t points = 0;
+    for (std::size_t s = 0; s < panel.frameSegmentCount(); ++s)
+        points += static_cast<std::size_t>(panel.frameSegment(s)->count());
+    QCOMPARE(points, std::size_t(100));
+    QCOMPARE(panel.frameSegment(0)->count(), 25); // the five oldest runs
+    const QLineSeries* newest = panel.frameSegment(15);
+    QCOMPARE(newest->count(), 5);
+    QVERIFY(newest->points().constFirst().x() >= start + 19 * 1.25);
+}
+
+QTEST_MAIN(TestCameraPanel)
+#include "test_camera_panel.moc"
