@@ -48,6 +48,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QHeaderView>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -514,6 +515,17 @@ void TestReview::deleteAsksAndRemovesTheRow()
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.openTrial(doomed));
+    // Regression: the outcome was the sixth column, out of view in the narrow table at 1366 px.
+    auto* table = w.findChild<QTableView*>(QStringLiteral("trialsTable"));
+    QVERIFY(table);
+    const QHeaderView* header = table->horizontalHeader();
+    QCOMPARE(header->logicalIndex(0), int(TrialsTableModel::Id));
+    QCOMPARE(header->logicalIndex(1), int(TrialsTableModel::Started));
+    QCOMPARE(header->logicalIndex(2), int(TrialsTableModel::Outcome));
+    QCOMPARE(header->logicalIndex(3), int(TrialsTableModel::Total));
+    QVERIFY2(header->sectionViewportPosition(TrialsTableModel::Outcome) + header->sectionSize(TrialsTableModel::Outcome) <=
+                 table->viewport()->width(),
+             "the outcome is out of view");
 
     bool answered = false;
     answerMessageBox(QMessageBox::Cancel, &answered);

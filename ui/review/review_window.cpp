@@ -33,6 +33,7 @@
 #include <QVBoxLayout>
 
 #include <exception>
+#include <iterator>
 
 namespace parkbot::ui::review {
 
@@ -103,6 +104,16 @@ void ReviewWindow::buildTable()
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
+    // What the narrow table shows first: which trial, when, how it ended and its Table IV
+    // total; the field and robot (also in the opened trial's title) after them. The outcome
+    // was the sixth column, out of view at 1366 px.
+    QHeaderView* header = table_->horizontalHeader();
+    const int order[] = {TrialsTableModel::Id,    TrialsTableModel::Started,  TrialsTableModel::Outcome,
+                         TrialsTableModel::Total, TrialsTableModel::Field,    TrialsTableModel::Robot,
+                         TrialsTableModel::Duration, TrialsTableModel::Navigation, TrialsTableModel::Detection,
+                         TrialsTableModel::Pickup};
+    for (int visual = 0; visual < int(std::size(order)); ++visual)
+        header->moveSection(header->visualIndex(order[visual]), visual);
     table_->setToolTip(tr("Double-click a trial or press Enter to replay it"));
     connect(table_, &QTableView::activated, this, [this](const QModelIndex&) { openSelected(); });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] { updateActions(); });
