@@ -16,6 +16,8 @@
 #include "parkbot/ui/review/review_series.hpp"
 #include "parkbot/ui/review/review_truth_editor.hpp"
 #include "parkbot/ui/review/trial_figures_widget.hpp"
+#include "parkbot/ui/review/replay_clock.hpp"
+#include "parkbot/ui/review/timeline_widget.hpp"
 
 #include <QBuffer>
 #include <QCategoryAxis>
@@ -215,6 +217,7 @@ private slots:
     void readOnlyStoreCannotSave();
     void compareShowsBothTrials();
     void regressionReviewWindowFitsALaptopScreen();
+    void regressionATimelineMarkerForSeveralEventsCountsThem();
 
 private:
     QTemporaryDir dir_;
@@ -600,6 +603,42 @@ void TestReviewPanels::compareShowsBothTrials()
     QTest::mouseClick(w.mapView()->viewport(), Qt::LeftButton, {}, w.mapView()->mapFromScene(onA));
     QCOMPARE(seek.count(), 1);
     QVERIFY(std::llabs(seek.first().first().toLongLong() - (kT0 + 450 * kStep_us)) <= 3 * kStep_us);
+}
+
+// Regression: events closer than a marker's width were drawn as one marker, which read as one
+// event (three state changes in the same second looked like one). It carries their count.
+void TestReviewPanels::regressionATimelineMarkerForSeveralEventsCountsThem()
+{
+    ReplayClock clock;
+    const qint64 t0 = 1'700'000'000'000'000;
+    clock.setSpan(t0, t0 + 600'000'000); // 10 min
+    TimelineWidget timeline;
+    timeline.resize(700, timeline.sizeHint().height());
+    timeline.setClock(&clock);
+    using K = TimelineEventKind;
+    timeline.setEvents({{t0 + 100'000'000, K::State, QStringLiteral("armed")},
+                        {t0 + 100'200'000, K::State, QStringLiteral("running")},
+                        {t0 + 100'400'000, K::State, QStringLiteral("picking")},
+                        {t0 + 300'000'000, K::State, QStringLiteral("paused")},
+                        {t0 + 100'100'000, K::Command, QStringLiteral("start")}});
+    const auto states = timeline.markerClusters(K::State);
+    QCOMPARE(states.size(), std::size_t(2));
+    QCOMPARE(states[0].second, 3);
+    QCOMPARE(states[1].second, 1);
+    QCOMPARE(timeline.markerClusters(K::Command).size(), std::size_t(1));
+    QCOMPARE(timeline.markerClusters(K::Command)[0].second, 1);
+    // The count is drawn: the marker of three differs from the same marker standing for one.
+    timeline.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&timeline));
+    const QRect lane = timeline.laneRect(K::State);
+    const auto markerImage = [&](int x) {
+        return timeline.grab(QRect(x - TimelineWidget::kMarker_px, lane.top(), 2 * TimelineWidget::kMarker_px, lane.height())).toImage();
+    };
+    QVERIFY(markerImage(states[0].first) != markerImage(states[1].first));
+    // Two events alone, far from the cursor and each other: the same picture.
+    timeline.setEvents({{t0 + 100'000'000, K::State, QStringLiteral("armed")}, {t0 + 300'000'000, K::State, QStringLiteral("paused")}});
+    const auto alone = timeline.markerClusters(K::State);
+    QCOMPARE(markerImage(alone[0].first), markerImage(alone[1].first));
 }
 
 QTEST_MAIN(TestReviewPanels)

@@ -13,6 +13,8 @@
 #include <array>
 #include <cmath>
 
+#include <vector>
+
 namespace parkbot::ui::review {
 
 namespace {
@@ -232,20 +234,51 @@ void TimelineWidget::paintLanes(QPainter& p) const
                    Qt::AlignLeft | Qt::AlignVCenter, TimelineEvents::kindName(k));
         if (!hasSpan)
             continue;
-        // One marker per cluster: markers never overlap (the tooltip lists every event there).
-        int lastX = -1000;
-        for (const TimelineEvent& e : events_) {
-            if (e.kind != k)
-                continue;
-            const int x = xForTime(e.t_us);
-            if (x - lastX < kMarker_px + 1)
-                continue;
-            lastX = x;
-            paintTimelineMarker(p, k, QRectF(x - kMarker_px / 2.0, lane.top() + (kLane_px - kMarker_px) / 2.0, kMarker_px, kMarker_px));
+        // One marker per cluster: markers never overlap (the tooltip lists every event there),
+        // and one that stands for several says how many (it read as one event).
+        for (const auto& [x, n] : markerClusters(k)) {
+            const QRectF box(x - kMarker_px / 2.0, lane.top() + (kLane_px - kMarker_px) / 2.0, kMarker_px, kMarker_px);
+            paintTimelineMarker(p, k, box);
+            if (n > 1)
+                paintClusterCount(p, box, n);
         }
     }
     p.setPen(QPen(Qt::black, 1));
     p.drawLine(left, kTop_px, left, kTop_px + kTimelineEventKindCount * kLane_px);
+}
+
+std::vector<std::pair<int, int>> TimelineWidget::markerClusters(TimelineEventKind kind) const
+{
+    std::vector<std::pair<int, int>> clusters;
+    if (!clock_ || !clock_->hasSpan())
+        return clusters;
+    for (const TimelineEvent& e : events_) {
+        if (e.kind != kind)
+            continue;
+        const int x = xForTime(e.t_us);
+        if (!clusters.empty() && x - clusters.back().first < kMarker_px + 1)
+            ++clusters.back().second;
+        else
+            clusters.emplace_back(x, 1);
+    }
+    return clusters;
+}
+
+void TimelineWidget::paintClusterCount(QPainter& p, const QRectF& marker, int events) const
+{
+    const QString text = events > 99 ? QStringLiteral("99+") : QString::number(events);
+    QFont f = font();
+    f.setPixelSize(10);
+    f.setBold(true);
+    const QFontMetrics m(f);
+    const QRectF badge(marker.right() - 5, marker.top() - 3, m.horizontalAdvance(text) + 4, m.height());
+    p.save();
+    p.setFont(f);
+    p.setPen(QPen(Qt::black, 1));
+    p.setBrush(Qt::white);
+    p.drawRoundedRect(badge, 3, 3);
+    p.drawText(badge, Qt::AlignCenter, text);
+    p.restore();
 }
 
 void TimelineWidget::paintAxis(QPainter& p) const

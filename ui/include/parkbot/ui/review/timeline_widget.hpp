@@ -17,6 +17,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace parkbot::ui::review {
@@ -49,6 +50,9 @@ public:
     QRect laneRect(TimelineEventKind kind) const;
     /// The event whose marker is at pos (nearest within kSnap_px in the lane under pos).
     std::optional<TimelineEvent> eventAt(QPoint pos) const;
+    /// The markers a lane draws: (x, events) each, left to right; events closer than a marker's
+    /// width share one, which shows their count when there are several.
+    std::vector<std::pair<int, int>> markerClusters(TimelineEventKind kind) const;
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
@@ -71,6 +75,7 @@ private:
     qint64 spanEnd() const;
     void paintAxis(QPainter& p) const;
     void paintLanes(QPainter& p) const;
+    void paintClusterCount(QPainter& p, const QRectF& marker, int events) const;
     void paintCursor(QPainter& p) const;
     QString eventsTooltip(QPoint pos) const;
 
