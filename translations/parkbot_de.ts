@@ -359,6 +359,14 @@
         <source>capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)</source>
         <translation>Aufnahme ist auf diesem Roboter nicht aktiviert (parkbot-onboard mit --capture-dir DIR starten)</translation>
     </message>
+    <message>
+        <source>capture standing still: 1 frame in %1 s</source>
+        <translation>Aufnahme im Stillstand: 1 Frame in %1 s</translation>
+    </message>
+    <message>
+        <source>capture standing still: every frame</source>
+        <translation>Aufnahme im Stillstand: jedes Frame</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::ConnectionManager</name>
@@ -1179,6 +1187,26 @@ Verworfen: %3 · %4</translation>
     <message>
         <source>Last known: Trash %1 frames · No trash %2 frames</source>
         <translation>Zuletzt bekannt: Müll %1 Frames · Kein Müll %2 Frames</translation>
+    </message>
+    <message>
+        <source>Standing still</source>
+        <translation>Im Stillstand</translation>
+    </message>
+    <message>
+        <source>1 frame in </source>
+        <translation>1 Frame in </translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>every frame</source>
+        <translation>jedes Frame</translation>
+    </message>
+    <message>
+        <source>While the robot stands still its frames are copies of one picture: keep one in this many seconds until it moves 5 cm or turns 5° (lowest: every frame)</source>
+        <translation>Steht der Roboter still, sind seine Frames Kopien eines Bildes: eines in so vielen Sekunden behalten, bis er 5 cm fährt oder sich um 5° dreht (kleinster Wert: jedes Frame)</translation>
     </message>
 </context>
 <context>

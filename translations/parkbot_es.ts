@@ -359,6 +359,14 @@
         <source>capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)</source>
         <translation>la captura no está activada en este robot (inicie parkbot-onboard con --capture-dir DIR)</translation>
     </message>
+    <message>
+        <source>capture standing still: 1 frame in %1 s</source>
+        <translation>captura parado: 1 fotograma cada %1 s</translation>
+    </message>
+    <message>
+        <source>capture standing still: every frame</source>
+        <translation>captura parado: todos los fotogramas</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::ConnectionManager</name>
@@ -1179,6 +1187,26 @@ Descartados: %3 · %4</translation>
     <message>
         <source>Last known: Trash %1 frames · No trash %2 frames</source>
         <translation>Último conocido: Basura %1 imágenes · Sin basura %2 imágenes</translation>
+    </message>
+    <message>
+        <source>Standing still</source>
+        <translation>Parado</translation>
+    </message>
+    <message>
+        <source>1 frame in </source>
+        <translation>1 fotograma cada </translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>every frame</source>
+        <translation>todos los fotogramas</translation>
+    </message>
+    <message>
+        <source>While the robot stands still its frames are copies of one picture: keep one in this many seconds until it moves 5 cm or turns 5° (lowest: every frame)</source>
+        <translation>Con el robot parado sus fotogramas son copias de una sola imagen: guardar uno cada tantos segundos hasta que avance 5 cm o gire 5° (mínimo: todos los fotogramas)</translation>
     </message>
 </context>
 <context>

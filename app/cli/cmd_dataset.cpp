@@ -154,7 +154,7 @@ int dataset(const QStringList& args)
     return dispatchSubcommand(QStringLiteral("dataset"), args,
                               {{"build", "parkbot dataset build SRC OUT [--seed S] [--size PX] [--replace] [--json]", build},
                                {"capture",
-                                "parkbot dataset capture --link URL --label trash|no-trash|off [--every N] [--seconds S] [--keep] [--json]",
+                                "parkbot dataset capture --link URL --label trash|no-trash|off [--every N] [--still S] [--seconds S] [--keep] [--json]",
                                 datasetCapture},
                                {"split", "parkbot dataset split CAPTURE OUT [--seed S] [--block-s S] [--guard-s S] [--replace] [--json]",
                                 datasetSplit}});

@@ -1,7 +1,7 @@
-// parkbot dataset capture --link URL --label trash|no-trash|off [--every N] [--seconds S] [--keep]
-//                         [--robot-wait S] [--signing-key FILE] [--json]
-// Sets the label a running robot saves its camera frames under (the same CAP_LABEL / CAP_EVERY
-// parameters the station's capture panel sets), follows its PARKBOT_CAPTURE_STATUS for S seconds
+// parkbot dataset capture --link URL --label trash|no-trash|off [--every N] [--still S] [--seconds S]
+//                         [--keep] [--robot-wait S] [--signing-key FILE] [--json]
+// Sets the label a running robot saves its camera frames under (the same CAP_LABEL / CAP_EVERY /
+// CAP_STILL_S parameters the station's capture panel sets), follows its PARKBOT_CAPTURE_STATUS for S seconds
 // printing the counts, then turns capture off again (unless --keep). The frames stay on the
 // robot, in the folder its --capture-dir names (docs/perception.md "Capturing frames").
 #include "cmd_dataset_capture.hpp"
@@ -90,6 +90,10 @@ int datasetCapture(const QStringList& args)
     const QCommandLineOption every(QStringLiteral("every"),
                                    QStringLiteral("Save one camera frame in N, 1..100 (default: as the robot has it, 4)."),
                                    QStringLiteral("N"));
+    const QCommandLineOption still(QStringLiteral("still"),
+                                   QStringLiteral("While the robot stands still, keep one frame in S seconds, 0..600; 0: every "
+                                                  "frame (default: as the robot has it, 2)."),
+                                   QStringLiteral("S"));
     const QCommandLineOption seconds(QStringLiteral("seconds"),
                                      QStringLiteral("Seconds to capture before turning it off (default 10; 0: set and leave)."),
                                      QStringLiteral("S"), QStringLiteral("10"));
@@ -101,7 +105,7 @@ int datasetCapture(const QStringList& args)
                                         QStringLiteral("MAVLink 2 signing key file (docs/link.md), as the robot's."),
                                         QStringLiteral("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object with the final counts."));
-    parser.addOptions({link, label, every, seconds, keep, robotWait, signingKey, json});
+    parser.addOptions({link, label, every, still, seconds, keep, robotWait, signingKey, json});
     int code = 0;
     if (!parseArgs(parser, command, args, &code))
         return code;
@@ -119,6 +123,12 @@ int datasetCapture(const QStringList& args)
         everyN = parser.value(every).toInt(&ok);
         if (!ok || everyN < 1 || everyN > 100)
             return fail(command, QStringLiteral("--every '%1': expected an integer in 1..100").arg(parser.value(every)), kExitUsage);
+    }
+    double still_s = -1;
+    if (parser.isSet(still)) {
+        still_s = toFiniteDouble(parser.value(still), &ok);
+        if (!ok || still_s < 0 || still_s > 600)
+            return fail(command, QStringLiteral("--still '%1': expected a number of seconds in 0..600").arg(parser.value(still)), kExitUsage);
     }
     const double seconds_s = toFiniteDouble(parser.value(seconds), &ok);
     if (!ok || seconds_s < 0 || seconds_s > 86400)
@@ -189,6 +199,8 @@ int datasetCapture(const QStringList& args)
     const CaptureStatus before = capture.status();
     if (everyN > 0 && !setAndWait([&] { capture.setEvery(everyN); }, &error))
         return fail(command, QStringLiteral("CAP_EVERY %1: %2").arg(everyN).arg(error));
+    if (still_s >= 0 && !setAndWait([&] { capture.setStillInterval(still_s); }, &error))
+        return fail(command, QStringLiteral("CAP_STILL_S %1: %2").arg(still_s).arg(error));
     if (!setAndWait([&] { capture.setLabel(wanted); }, &error))
         return fail(command, QStringLiteral("CAP_LABEL %1: %2").arg(labelText, error));
     // The parameter took; the robot's next 1 Hz report shows it working (or why not).

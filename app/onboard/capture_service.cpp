@@ -15,6 +15,7 @@ namespace msg = comms::mavlink::msg;
 namespace {
 constexpr const char* kLabelParam = "CAP_LABEL";
 constexpr const char* kEveryParam = "CAP_EVERY";
+constexpr const char* kStillParam = "CAP_STILL_S";
 constexpr std::uint8_t kWarning = 4;
 constexpr std::uint8_t kInfo = 6;
 } // namespace
@@ -46,6 +47,7 @@ CaptureService::CaptureService(comms::vehicle::RobotEndpoint& endpoint, const QS
         capture_->setEvery(kDefaultEvery);
     endpoint_.params().add({kLabelParam, 0, comms::vehicle::kParamUint8, 0, capture_ ? 2.0f : 0.0f});
     endpoint_.params().add({kEveryParam, float(kDefaultEvery), comms::vehicle::kParamInt32, 1, 100});
+    endpoint_.params().add({kStillParam, float(kDefaultStill_s), comms::vehicle::kParamReal32, 0, 600});
     endpoint_.rates().setDefault(msg::ParkbotCaptureStatus::kId, 1000000);
     connect(&endpoint_.params(), &comms::vehicle::ParamServer::changed, this, &CaptureService::onParameter);
     connect(&endpoint_.params(), &comms::vehicle::ParamServer::refused, this, [this](const QString& why) {
@@ -66,18 +68,44 @@ void CaptureService::onParameter(const QString& name, float value)
         capture_->setEvery(v);
         return;
     }
+    if (name == QLatin1String(kStillParam)) {
+        still_s_ = std::max(0.0, double(value));
+        return;
+    }
     if (name != QLatin1String(kLabelParam))
         return;
     const auto label = static_cast<CaptureLabel>(std::clamp(v, 0, 2));
     if (label == capture_->label())
         return;
     capture_->setLabel(label);
+    lastSaved_.reset(); // a new label's first frame is kept at once
+    standing_ = false;
     offReportDue_ = label == CaptureLabel::Off; // the counts once the queue is written (poll)
     if (label != CaptureLabel::Off) {
         endpoint_.statusText(kInfo, QStringLiteral("capture: 1 in %1 frames as %2")
                                         .arg(capture_->every())
                                         .arg(QString::fromLatin1(captureLabelName(label))));
     }
+}
+
+bool CaptureService::worthSaving(const dataset::CaptureRow& where)
+{
+    if (still_s_ > 0 && lastSaved_) {
+        const double moved_m = std::hypot(where.east_m - lastSaved_->east_m, where.north_m - lastSaved_->north_m);
+        const double turned_deg = std::abs(std::remainder(where.heading_deg - lastSaved_->heading_deg, 360.0));
+        const bool still = moved_m < kStillMove_m && turned_deg < kStillTurn_deg;
+        if (still && where.robotTime_s - lastSaved_->robotTime_s < still_s_) {
+            if (!standing_) {
+                standing_ = true;
+                endpoint_.statusText(kInfo, QStringLiteral("capture: standing still, 1 frame in %1 s").arg(still_s_, 0, 'g', 3));
+            }
+            return false;
+        }
+        if (!still)
+            standing_ = false;
+    }
+    lastSaved_ = where;
+    return true;
 }
 
 void CaptureService::save(const cv::Mat& bgr, const dataset::CaptureRow& where)

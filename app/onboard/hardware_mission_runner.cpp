@@ -176,8 +176,11 @@ void HardwareMissionRunner::onFrame(const cv::Mat& bgr)
     lastFrame_s_ = now_s();
     if (autonomy_->wantsFrames())
         autonomy_->addFrame(lastFrame_s_, bgr);
-    if (capture_.takesFrame())
-        capture_.save(bgr, captureContext(lastFrame_s_, *autonomy_, field_));
+    if (capture_.active()) {
+        const dataset::CaptureRow where = captureContext(lastFrame_s_, *autonomy_, field_);
+        if (capture_.takesFrame(where))
+            capture_.save(bgr, where);
+    }
 }
 
 void HardwareMissionRunner::tick()

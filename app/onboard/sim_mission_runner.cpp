@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <functional>
 
 namespace parkbot::onboard {
@@ -318,13 +319,16 @@ bool SimMissionRunner::stepOnce()
         fix.antenna_m = worldToPlan(fix.antenna_m);
         autonomy_->addGnss(fix);
     }
-    const bool capture = s.frameDue && capture_.takesFrame();
+    std::optional<dataset::CaptureRow> where;
+    if (s.frameDue && capture_.active())
+        where = captureContext(t, *autonomy_, field_);
+    const bool capture = where && capture_.takesFrame(*where); // before rendering: a still robot's is skipped
     if (s.frameDue && (autonomy_->wantsFrames() || capture)) { // rendered once for both
         const cv::Mat frame = rig_->renderFrame();
         if (autonomy_->wantsFrames())
             autonomy_->addFrame(t, frame);
         if (capture)
-            capture_.save(frame, captureContext(t, *autonomy_, field_));
+            capture_.save(frame, *where);
     }
     autonomy_->batteryLevel(t, s.battery_percent);
     command_ = autonomy_->step(t);

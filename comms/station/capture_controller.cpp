@@ -5,6 +5,7 @@
 #include "parkbot/comms/vehicle/param_protocol.hpp"
 #include "parkbot/comms/vehicle/vehicle_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace parkbot::comms::station {
@@ -38,7 +39,7 @@ void CaptureController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSess
         vehicle_->disconnect(this);
     delete params_;
     params_ = nullptr;
-    waiting_.reset();
+    waiting_.clear();
     const bool wasBusy = inFlight_;
     inFlight_ = false;
     link_ = link;
@@ -54,6 +55,8 @@ void CaptureController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSess
     if (wasBusy)
         emit requestFinished(false, tr("the robot changed before it answered"));
     markStale();
+    if (params_ && still_s_) // the operator's choice, whatever this robot started with
+        send({"CAP_STILL_S", static_cast<float>(*still_s_), vehicle::kParamReal32});
 }
 
 void CaptureController::setLabel(int label)
@@ -66,30 +69,42 @@ void CaptureController::setEvery(int every)
     send({"CAP_EVERY", static_cast<float>(every), vehicle::kParamInt32});
 }
 
+void CaptureController::setStillInterval(double seconds)
+{
+    still_s_ = seconds;
+    send({"CAP_STILL_S", static_cast<float>(seconds), vehicle::kParamReal32});
+}
+
 void CaptureController::send(Request r)
 {
     if (!params_) {
         emit requestFinished(false, tr("no robot to capture with"));
         return;
     }
-    waiting_ = std::move(r);
+    const auto same = std::find_if(waiting_.begin(), waiting_.end(), [&r](const Request& w) { return w.name == r.name; });
+    if (same != waiting_.end())
+        *same = std::move(r);
+    else
+        waiting_.push_back(std::move(r));
     if (!inFlight_)
         next();
 }
 
 void CaptureController::next()
 {
-    if (!waiting_ || !params_)
+    if (waiting_.empty() || !params_)
         return;
-    const Request r = *waiting_;
-    waiting_.reset();
+    const Request r = waiting_.front();
+    waiting_.erase(waiting_.begin());
     inFlight_ = true; // this client is ours alone, and one request at a time: set() is never refused as busy
     params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {
         inFlight_ = false;
         const bool isLabel = r.name == "CAP_LABEL";
         if (result.ok) {
-            emit requestFinished(true, isLabel ? tr("capture label: %1").arg(captureLabelName(int(r.value)))
-                                               : tr("capture: 1 in %1 frames").arg(int(r.value)));
+            emit requestFinished(true, isLabel                  ? tr("capture label: %1").arg(captureLabelName(int(r.value)))
+                                       : r.name == "CAP_EVERY" ? tr("capture: 1 in %1 frames").arg(int(r.value))
+                                       : r.value > 0           ? tr("capture standing still: 1 frame in %1 s").arg(double(r.value), 0, 'g', 3)
+                                                               : tr("capture standing still: every frame"));
         } else if (isLabel && !result.values.empty() && status_.state == CaptureStatus::NotEnabled) {
             emit requestFinished(false, tr("capture is not enabled on this robot (start parkbot-onboard with --capture-dir DIR)"));
         } else {

@@ -64,6 +64,15 @@ struct LinkPair {
         QObject::disconnect(c);
         return ok;
     }
+
+    /// Appends every STATUSTEXT the station hears to texts (which must outlive the link).
+    void collectRobotTexts(QStringList& texts)
+    {
+        QObject::connect(station.get(), &comms::link::MavlinkLink::frameReceived, [&texts](const comms::mavlink::Frame& f) {
+            if (auto t = comms::mavlink::decode<comms::mavlink::msg::Statustext>(f))
+                texts << QString::fromUtf8(t->text.data(), int(qstrnlen(t->text.data(), uint(t->text.size()))));
+        });
+    }
 };
 
 } // namespace parkbot::test

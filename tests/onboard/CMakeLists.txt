@@ -38,3 +38,12 @@ parkbot_add_qt_test(NAME test_frame_capture
                     LIBS parkbot_core parkbot_dataset opencv_core opencv_imgproc opencv_imgcodecs LABEL unit TIMEOUT 60)
 target_include_directories(test_frame_capture PRIVATE ${PARKBOT_ONBOARD_DIR})
 target_include_directories(test_frame_capture SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The robot's dataset capture parameters and its standing-still rule (app/onboard/capture_service).
+parkbot_add_qt_test(NAME test_capture_service
+                    SOURCES test_capture_service.cpp ${PARKBOT_ONBOARD_DIR}/capture_service.cpp ${PARKBOT_ONBOARD_DIR}/capture_service.hpp
+                            ${PARKBOT_ONBOARD_DIR}/frame_capture.cpp ${PARKBOT_ONBOARD_DIR}/frame_capture.hpp
+                    LIBS parkbot_comms parkbot_core parkbot_dataset parkbot_test_relay parkbot_testsupport
+                         opencv_core opencv_imgproc opencv_imgcodecs LABEL integration TIMEOUT 60)
+target_include_directories(test_capture_service PRIVATE ${PARKBOT_ONBOARD_DIR} ${PROJECT_SOURCE_DIR}/tests/link)
+target_include_directories(test_capture_service SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

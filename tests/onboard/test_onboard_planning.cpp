@@ -39,10 +39,7 @@ struct Setup {
     QStringList robotTexts;
     Setup()
     {
-        QObject::connect(links.station.get(), &link::MavlinkLink::frameReceived, [this](const mavlink::Frame& f) {
-            if (auto t = mavlink::decode<mavlink::msg::Statustext>(f))
-                robotTexts << QString::fromUtf8(t->text.data(), int(qstrnlen(t->text.data(), uint(t->text.size()))));
-        });
+        links.collectRobotTexts(robotTexts);
         endpoint.start();
     }
     vehicle::MissionTransferResult upload(std::vector<vehicle::MissionItem> items)

@@ -119,6 +119,11 @@ private slots:
         QVERIFY(panel.labelButton(QStringLiteral("off"))->isChecked());
         QVERIFY2(panel.countsText().startsWith(QStringLiteral("Trash: 0 frames · No trash: 0 frames")), qPrintable(panel.countsText()));
 
+        // The robot stands still here: the operator keeps every frame (by default one in 2 s).
+        QCOMPARE(panel.stillBox()->value(), 2.0);
+        panel.stillBox()->setValue(0.0);
+        QTRY_VERIFY_WITH_TIMEOUT(panel.outcomeText().contains(QStringLiteral("capture standing still: every frame")), 5000);
+        QCOMPARE(panel.stillBox()->text(), QStringLiteral("every frame"));
         // Trash, then no-trash, then off: each label's frames in its folder, the counts on the panel.
         QTest::mouseClick(panel.labelButton(QStringLiteral("trash")), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(panel.stateText() == QStringLiteral("CAPTURING as TRASH"), 5000);
@@ -223,7 +228,8 @@ private slots:
         cli.start(test::binary(QStringLiteral("parkbot")),
                   {QStringLiteral("dataset"), QStringLiteral("capture"), QStringLiteral("--link"), QStringLiteral("udp://:%1").arg(port),
                    QStringLiteral("--label"), QStringLiteral("trash"), QStringLiteral("--every"), QStringLiteral("2"),
-                   QStringLiteral("--seconds"), QStringLiteral("2"), QStringLiteral("--json")});
+                   QStringLiteral("--still"), QStringLiteral("0"), QStringLiteral("--seconds"), QStringLiteral("2"),
+                   QStringLiteral("--json")});
         QVERIFY(cli.waitForFinished(30000));
         const QByteArray err = cli.readAllStandardError();
         QVERIFY2(cli.exitCode() == 0, err.constData());
@@ -271,6 +277,12 @@ private slots:
         QVERIFY(cli.waitForFinished(10000));
         QCOMPARE(cli.exitCode(), 2);
         QVERIFY(cli.readAllStandardError().contains("--label 'litter': expected trash, no-trash or off"));
+        cli.start(test::binary(QStringLiteral("parkbot")),
+                  {QStringLiteral("dataset"), QStringLiteral("capture"), QStringLiteral("--link"), QStringLiteral("udp://:%1").arg(port),
+                   QStringLiteral("--label"), QStringLiteral("trash"), QStringLiteral("--still"), QStringLiteral("-1")});
+        QVERIFY(cli.waitForFinished(10000));
+        QCOMPARE(cli.exitCode(), 2);
+        QVERIFY(cli.readAllStandardError().contains("--still '-1': expected a number of seconds in 0..600"));
         robot.stop();
     }
 };

@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QDoubleSpinBox>
 #include <QSpinBox>
 
 namespace parkbot::ui::live {
@@ -91,6 +92,25 @@ CapturePanel::CapturePanel(QWidget* parent) : QFrame(parent)
             emit everyRequested(v);
     });
 
+    grid->addWidget(new QLabel(tr("Standing still"), this), 3, 0);
+    still_ = new QDoubleSpinBox(this);
+    still_->setObjectName(QStringLiteral("captureStill"));
+    still_->setRange(0.0, 600.0);
+    still_->setDecimals(1);
+    still_->setSingleStep(1.0);
+    still_->setValue(2.0); // the robot's default (CAP_STILL_S)
+    still_->setPrefix(tr("1 frame in "));
+    still_->setSuffix(tr(" s"));
+    still_->setSpecialValueText(tr("every frame"));
+    still_->setToolTip(tr("While the robot stands still its frames are copies of one picture: keep one in this many "
+                          "seconds until it moves 5 cm or turns 5° (lowest: every frame)"));
+    still_->setKeyboardTracking(false);
+    grid->addWidget(still_, 3, 1);
+    connect(still_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        if (!showing_)
+            emit stillRequested(v);
+    });
+
     counts_ = new QLabel(this);
     counts_->setObjectName(QStringLiteral("captureCounts"));
     counts_->setWordWrap(true);
@@ -98,13 +118,13 @@ CapturePanel::CapturePanel(QWidget* parent) : QFrame(parent)
     QFont mid = font();
     mid.setPointSizeF(mid.pointSizeF() * 1.2);
     counts_->setFont(mid);
-    grid->addWidget(counts_, 3, 0, 1, 2);
+    grid->addWidget(counts_, 4, 0, 1, 2);
     outcome_ = new QLabel(this);
     outcome_->setObjectName(QStringLiteral("captureOutcome"));
     outcome_->setWordWrap(true);
     outcome_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    grid->addWidget(outcome_, 4, 0, 1, 2);
-    grid->setRowStretch(5, 1);
+    grid->addWidget(outcome_, 5, 0, 1, 2);
+    grid->setRowStretch(6, 1);
     setStatus(CaptureStatus{});
 }
 
@@ -112,6 +132,7 @@ void CapturePanel::attach(comms::station::CaptureController* capture)
 {
     connect(this, &CapturePanel::labelRequested, capture, &comms::station::CaptureController::setLabel);
     connect(this, &CapturePanel::everyRequested, capture, &comms::station::CaptureController::setEvery);
+    connect(this, &CapturePanel::stillRequested, capture, &comms::station::CaptureController::setStillInterval);
     connect(capture, &comms::station::CaptureController::statusChanged, this, &CapturePanel::setStatus);
     connect(capture, &comms::station::CaptureController::requestFinished, this, &CapturePanel::showOutcome);
     connect(capture, &comms::station::CaptureController::robotSaid, this,
@@ -172,6 +193,7 @@ void CapturePanel::setStatus(const CaptureStatus& s)
     for (QAbstractButton* b : labels_->buttons())
         b->setEnabled(usable);
     every_->setEnabled(usable);
+    still_->setEnabled(usable);
     // Unknown after capturing: the last label stays checked (greyed), not "Off".
     const CaptureStatus& labelFrom = s.state == CaptureStatus::Unknown ? lastKnown_ : s;
     if (QAbstractButton* b = labels_->button(labelFrom.state == CaptureStatus::Capturing ? labelFrom.label : 0))

@@ -1,9 +1,9 @@
 #pragma once
 // The station's side of dataset capture (docs/protocol.md "Dataset capture"): sets the robot's
-// CAP_LABEL / CAP_EVERY parameters (each checked against the value the robot kept: a robot
-// without --capture-dir keeps 0, and the operator is told why) and follows its
+// CAP_LABEL / CAP_EVERY / CAP_STILL_S parameters (each checked against the value the robot kept:
+// a robot without --capture-dir keeps 0, and the operator is told why) and follows its
 // PARKBOT_CAPTURE_STATUS. Used by the station GUI's capture panel and `parkbot dataset capture`.
-// One request at a time; a newer one waits and replaces any other waiting.
+// One request at a time; a newer one waits, replacing one of the same parameter still waiting.
 
 #include "parkbot/comms/mavlink/frame.hpp"
 
@@ -14,6 +14,7 @@
 #include <QTimer>
 
 #include <optional>
+#include <vector>
 
 namespace parkbot::comms::link {
 class MavlinkLink;
@@ -51,6 +52,10 @@ public:
     void setLabel(int label);
     /// One frame saved in `every` (1..100).
     void setEvery(int every);
+    /// While the camera's patch stands still, one frame saved in this many seconds (0..600;
+    /// 0: every frame). Sent again to each robot that becomes active (its status does not carry
+    /// it, and a restarted robot starts at its default).
+    void setStillInterval(double seconds);
     const CaptureStatus& status() const { return status_; }
     bool busy() const { return inFlight_; }
 
@@ -75,7 +80,8 @@ private:
     QPointer<link::MavlinkLink> link_;
     QPointer<vehicle::VehicleSession> vehicle_;
     vehicle::ParamClient* params_ = nullptr;
-    std::optional<Request> waiting_;
+    std::vector<Request> waiting_; ///< in order, one per parameter
+    std::optional<double> still_s_; ///< the last setStillInterval
     bool inFlight_ = false;
     CaptureStatus status_;
     QTimer stale_;

@@ -14,6 +14,7 @@
 class QButtonGroup;
 class QLabel;
 class QPushButton;
+class QDoubleSpinBox;
 class QSpinBox;
 
 namespace parkbot::ui::live {
@@ -28,6 +29,8 @@ public:
     /// "off", "trash", "no-trash".
     QPushButton* labelButton(const QString& key) const;
     QSpinBox* everyBox() const { return every_; }
+    /// Seconds between frames kept while the robot stands still (0: every frame).
+    QDoubleSpinBox* stillBox() const { return still_; }
     QString stateText() const;
     QString countsText() const;
     QString outcomeText() const;
@@ -40,6 +43,7 @@ signals:
     /// 0 off, 1 trash, 2 no-trash
     void labelRequested(int label);
     void everyRequested(int every);
+    void stillRequested(double seconds);
 
 private:
     QLabel* state_ = nullptr;
@@ -47,6 +51,7 @@ private:
     QLabel* outcome_ = nullptr;
     QButtonGroup* labels_ = nullptr;
     QSpinBox* every_ = nullptr;
+    QDoubleSpinBox* still_ = nullptr;
     comms::station::CaptureStatus shown_; ///< the robot's last report, shown again after a refusal
     /// The last report that was not Unknown: a robot that goes unheard while capturing may well
     /// go on capturing (it saves onboard), so the panel says so instead of "Off".
