@@ -535,6 +535,22 @@
         <source>planning the field first</source>
         <translation>das Feld wird zuerst geplant</translation>
     </message>
+    <message>
+        <source>the robot changed before the field was planned</source>
+        <translation>der Roboter wechselte, bevor das Feld geplant war</translation>
+    </message>
+    <message>
+        <source>the field to upload was replaced before it was planned</source>
+        <translation>das hochzuladende Feld wurde ersetzt, bevor es geplant war</translation>
+    </message>
+    <message>
+        <source>the field changed during the upload: upload it again</source>
+        <translation>das Feld änderte sich während des Hochladens: erneut hochladen</translation>
+    </message>
+    <message>
+        <source>not started: the field changed during the upload</source>
+        <translation>nicht gestartet: das Feld änderte sich während des Hochladens</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::Station</name>

@@ -535,6 +535,22 @@
         <source>planning the field first</source>
         <translation>planificando primero el campo</translation>
     </message>
+    <message>
+        <source>the robot changed before the field was planned</source>
+        <translation>el robot cambió antes de planificarse el campo</translation>
+    </message>
+    <message>
+        <source>the field to upload was replaced before it was planned</source>
+        <translation>el campo a subir se sustituyó antes de planificarse</translation>
+    </message>
+    <message>
+        <source>the field changed during the upload: upload it again</source>
+        <translation>el campo cambió durante la subida: súbalo de nuevo</translation>
+    </message>
+    <message>
+        <source>not started: the field changed during the upload</source>
+        <translation>no iniciada: el campo cambió durante la subida</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::Station</name>

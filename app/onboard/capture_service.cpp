@@ -94,9 +94,13 @@ bool CaptureService::worthSaving(const dataset::CaptureRow& where)
         const double moved_m = std::hypot(where.east_m - lastSaved_->east_m, where.north_m - lastSaved_->north_m);
         const double turned_deg = std::abs(std::remainder(where.heading_deg - lastSaved_->heading_deg, 360.0));
         const bool still = moved_m < kStillMove_m && turned_deg < kStillTurn_deg;
-        if (still && where.robotTime_s - lastSaved_->robotTime_s < still_s_) {
-            if (!standing_) {
+        const double since_s = where.robotTime_s - lastSaved_->robotTime_s;
+        if (still && since_s < still_s_) {
+            // Said when the robot has stood a while, once a standstill and at most every 30 s:
+            // a slow robot's frames between two kept ones (under 5 cm apart) are not a standstill.
+            if (!standing_ && since_s >= std::min(1.0, still_s_ / 2) && where.robotTime_s - lastSaid_s_ >= 30.0) {
                 standing_ = true;
+                lastSaid_s_ = where.robotTime_s;
                 endpoint_.statusText(kInfo, QStringLiteral("capture: standing still, 1 frame in %1 s").arg(still_s_, 0, 'g', 3));
             }
             return false;

@@ -62,6 +62,7 @@ private:
     double still_s_ = kDefaultStill_s;
     std::optional<dataset::CaptureRow> lastSaved_; ///< where and when the last frame kept was taken
     bool standing_ = false; ///< frames are being skipped as the patch stands still (said once)
+    double lastSaid_s_ = -1e9; ///< robot time "standing still" was last said
 };
 
 } // namespace parkbot::onboard

@@ -125,12 +125,12 @@ StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& mes
     // The e-stop says itself in the readiness line; its resends would flood the list.
     connect(&live_->run(), &comms::station::RunController::commandChanged, &messages_,
             [this](const QString& key, int state, int attempts, double, const QString&) {
-                if (state == int(comms::station::RunController::CommandState::Pending) && attempts == 1 && key != QStringLiteral("estop")
-                    && !sentLogged_.contains(key))
+                const bool pending = state == int(comms::station::RunController::CommandState::Pending);
+                if (pending && attempts == 1 && key != QStringLiteral("estop") && !sentLogged_.contains(key))
                     messages_.addStationEvent(kInfo, tr("Operator: %1 sent").arg(key));
-                if (state == int(comms::station::RunController::CommandState::Pending))
+                if (pending && attempts >= 1) // not "planning the field first" (0): its sending is still to come
                     sentLogged_.insert(key);
-                else
+                else if (!pending)
                     sentLogged_.remove(key);
             });
     connect(recorder_.get(), &records::TrialRecorder::recordingFailed, this, [this](const QString& m) {
@@ -468,6 +468,14 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
         showCoverage();
     // A field given during the mission goes to the run once the robot, heard, says the mission
     // is over (not on a disconnect or a lost link, when it may still be driving).
+    // A mission started while an edit was being planned (a robot that had the field): the
+    // edit waits for the run after it, as one made during the mission does.
+    if (requested_ && live_->run().planningField() && missionUnderWay(int(live_->readiness().report().state), missionState_)) {
+        pending_ = PendingField{requested_->field, requested_->params};
+        live_->run().cancelFieldPlan();
+        requested_.reset();
+        emit robotPlanChanged(std::nullopt);
+    }
     if (pending_ && !missionUnderWay(int(live_->readiness().report().state), missionState_) &&
         !isOnMission(missionState_)) {
         const PendingField p = *pending_;
@@ -485,6 +493,8 @@ void StationLive::setField(const std::optional<Field>& field, const planning::Pl
         // The robot runs the field it has; this one is given to the run once it ends (before,
         // it never was: an upload after the run sent the old field, and agreed).
         pending_ = PendingField{*field, params};
+        live_->run().cancelFieldPlan(); // one started before the mission must not land in it
+        requested_.reset();
         emit robotPlanChanged(std::nullopt);
         return;
     }
@@ -492,7 +502,11 @@ void StationLive::setField(const std::optional<Field>& field, const planning::Pl
     comms::station::RunController& run = live_->run();
     const QString key = comms::station::RunController::planKey(*field, params);
     if (key == refusedKey_) {
-        emit robotPlanChanged(std::nullopt); // said once (every edit reaches here twice: validity and problems)
+        // Said once (every edit reaches here twice: validity and problems). A plan of an edit
+        // since is not wanted any more: it landed, and Upload sent a field the desk no longer showed.
+        run.cancelFieldPlan();
+        requested_.reset();
+        emit robotPlanChanged(std::nullopt);
         return;
     }
     // Edits faster than their plans: an upload undone by the first still needs its warning.
@@ -506,8 +520,13 @@ void StationLive::setField(const std::optional<Field>& field, const planning::Pl
 void StationLive::robotCopyReady()
 {
     comms::station::RunController& run = live_->run();
-    if (!requested_ || run.fieldKey() != requested_->key)
+    if (!requested_)
         return;
+    if (run.fieldKey() != requested_->key) {
+        if (!run.planningField()) // the run took another field (the demo's): this request is over
+            requested_.reset();
+        return;
+    }
     const RequestedField r = *std::exchange(requested_, std::nullopt);
     if (r.key != planKey_) {
         const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {r.field}));

@@ -29,8 +29,10 @@ RobotCopyPlanner::~RobotCopyPlanner()
 {
     cancel();
     for (const QPointer<QThread>& t : threads_)
-        if (t)
-            t->wait();
+        if (t) {
+            t->wait(); // a cancelled plan stops at its next checkpoint (~50 ms of work)
+            delete t;  // its deleteLater needs an event loop that may be gone
+        }
 }
 
 void RobotCopyPlanner::cancel()

@@ -32,7 +32,7 @@ RunController::RunController(QObject* parent)
 {
     clock_.start();
     connect(copyPlanner_, &RobotCopyPlanner::planned, this,
-            [this](quint64, const std::shared_ptr<const RobotCopy>& copy) { take(*copy, jobKey_); });
+            [this](quint64, const std::shared_ptr<const RobotCopy>& copy) { take(*copy, jobKey_, true); });
 }
 
 RunController::~RunController()
@@ -59,6 +59,9 @@ void RunController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSession*
     keyOf_.clear();
     if (trialId_)
         endTrial(QStringLiteral("interrupted"));
+    resumeUpload_ = false;
+    if (std::exchange(uploadOwed_, false)) // not for another robot, or this one restarted
+        report(QStringLiteral("upload"), CommandState::Failed, 0, -1, tr("the robot changed before the field was planned"));
     link_ = link;
     vehicle_ = v;
     setUploaded(false, false);
@@ -108,13 +111,15 @@ QString RunController::planKey(const Field& field, const planning::PlannerParams
 bool RunController::setField(const Field& field, const planning::PlannerParams& params, QString* error)
 {
     copyPlanner_->cancel(); // this one is newer
+    if (std::exchange(uploadOwed_, false))
+        report(QStringLiteral("upload"), CommandState::Failed, 0, -1, tr("the field to upload was replaced before it was planned"));
     const QString key = planKey(field, params);
     try {
-        return take(planRobotCopy(field, params), key);
+        return take(planRobotCopy(field, params), key, false);
     } catch (const Error& e) {
         if (error)
             *error = QString::fromUtf8(e.what());
-        take(RobotCopy{field, params, std::nullopt, planning::PlannerParams{}, {}, QString::fromUtf8(e.what())}, key);
+        take(RobotCopy{field, params, std::nullopt, planning::PlannerParams{}, {}, QString::fromUtf8(e.what())}, key, false);
         return false;
     }
 }
@@ -125,11 +130,15 @@ void RunController::planField(const Field& field, const planning::PlannerParams&
     if (copyPlanner_->busy() && key == jobKey_)
         return;
     if (field_ && key == fieldKey_) {
-        copyPlanner_->cancel(); // back to what the run holds: a plan under way is not wanted
+        copyPlanner_->cancel(); // back to what the run holds (an edit undone): no plan wanted
+        if (std::exchange(resumeUpload_, false))
+            setUploaded(true, true); // the robot still has it; the edit had undone its upload
         if (std::exchange(uploadOwed_, false))
             upload();
         return;
     }
+    if (uploaded_)
+        resumeUpload_ = true;
     jobKey_ = key;
     setUploaded(false, false);
     copyPlanner_->plan(field, params);
@@ -137,9 +146,29 @@ void RunController::planField(const Field& field, const planning::PlannerParams&
 
 bool RunController::planningField() const { return copyPlanner_->busy(); }
 
-bool RunController::take(const RobotCopy& copy, const QString& key)
+void RunController::cancelFieldPlan()
+{
+    if (!copyPlanner_->busy())
+        return;
+    copyPlanner_->cancel();
+    if (std::exchange(resumeUpload_, false) && field_)
+        setUploaded(true, true);
+    if (std::exchange(uploadOwed_, false))
+        report(QStringLiteral("upload"), CommandState::Failed, 0, -1, tr("the field to upload was replaced before it was planned"));
+}
+
+bool RunController::take(const RobotCopy& copy, const QString& key, bool planned)
 {
     const bool owed = std::exchange(uploadOwed_, false);
+    resumeUpload_ = false;
+    if (uploading_) { // an upload of the field this one replaces: its digest check would be against this plan
+        delete preparation_;
+        preparation_ = nullptr;
+        uploading_ = false;
+        report(QStringLiteral("upload"), CommandState::Failed, 1, -1, tr("the field changed during the upload: upload it again"));
+        if (trialId_ && !runStarted_)
+            endTrial(QStringLiteral("aborted"), tr("not started: the field changed during the upload"));
+    }
     if (copy.plan && copy.field) {
         plannedField_ = *copy.field;
         plannedParams_ = copy.params;
@@ -162,7 +191,8 @@ bool RunController::take(const RobotCopy& copy, const QString& key)
     fieldKey_.clear();
     setUploaded(false, false);
     emit fieldLoadedChanged(false);
-    emit fieldRefused(copy.error);
+    if (planned) // setField's caller has its answer (the demo's field is not the editor's)
+        emit fieldRefused(copy.error);
     if (owed)
         report(QStringLiteral("upload"), CommandState::Failed, 0, -1, tr("the field cannot be planned: %1").arg(copy.error));
     return false;
@@ -196,6 +226,7 @@ void RunController::upload()
     if (!field_ || !plan_)
         return report(key, CommandState::Failed, 0, -1, tr("no field loaded"));
     delete preparation_;
+    resumeUpload_ = false;
     setUploaded(false, false);
     // A run is a trial from its upload on: the parameters, the fence and every command after
     // them are recorded in it. A trial opened by an earlier upload that never started ends here.
@@ -368,6 +399,8 @@ void RunController::onRobotText(const QString& text)
 
 void RunController::robotReportedDigest(const QString& digest, int)
 {
+    if (resumeUpload_ && !digest.isEmpty() && digest != stationDigest())
+        resumeUpload_ = false; // the robot no longer holds the plan an undone edit would return to
     if (!uploaded_ || uploading_ || digest.isEmpty() || digest == stationDigest())
         return; // an upload under way checks the digest itself
     setUploaded(false, false);

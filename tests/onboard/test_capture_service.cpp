@@ -96,6 +96,10 @@ void TestCaptureService::regressionAStandingRobotKeepsOneFrameInItsStillInterval
         turned += s.capture.takesFrame(where) ? 1 : 0;
     }
     QCOMPARE(turned, 10); // 6 degrees apart
+    // Said once, for the standstill: not for a slow robot's frames between two kept ones (it
+    // was, about 7 times a second at 0.4 m/s).
+    QTest::qWait(300);
+    QCOMPARE(s.robotTexts.count(QStringLiteral("capture: standing still, 1 frame in 2 s")), 1);
     // CAP_STILL_S 0: every frame, standing or not.
     QVERIFY(s.set("CAP_STILL_S", 0, vehicle::kParamReal32));
     QCOMPARE(s.framesKept(130.0, 2.0, 9.0, 0.0), 40);

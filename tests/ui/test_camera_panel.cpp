@@ -45,6 +45,7 @@ void TestCameraPanel::regressionAGapInTheFramesIsNotJoinedByALine()
     QVERIFY(before->points().constLast().x() < 205.0);
     QVERIFY(after->points().constFirst().x() >= 209.0);
     QCOMPARE(panel.movingAverageSegment(1)->count(), 110);
+    QVERIFY(!before->pointsVisible()); // lines, not dots
     QCOMPARE(before->pen(), panel.frameSeries()->pen());
     QCOMPARE(after->pen(), panel.frameSeries()->pen());
     // No gap in the window any more: one segment, the other one emptied.
@@ -75,6 +76,14 @@ void TestCameraPanel::manyGapsKeepTheNewestRunsApart()
     const QLineSeries* newest = panel.frameSegment(15);
     QCOMPARE(newest->count(), 5);
     QVERIFY(newest->points().constFirst().x() >= start + 19 * 1.25);
+    // A lone frame between two gaps is drawn as a point (a line of one point draws nothing).
+    panel.addFrameVerdict(start + 19 * 1.25 + 1.5, 0.3);
+    panel.addFrameVerdict(start + 19 * 1.25 + 3.0, 0.3);
+    panel.flushSeries();
+    const QLineSeries* lone = panel.frameSegment(panel.frameSegmentCount() - 2);
+    QCOMPARE(lone->count(), 1);
+    QVERIFY(lone->pointsVisible());
+    QVERIFY(!panel.frameSegment(panel.frameSegmentCount() - 3)->pointsVisible());
 }
 
 QTEST_MAIN(TestCameraPanel)

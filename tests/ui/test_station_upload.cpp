@@ -193,6 +193,16 @@ void TestStationUpload::regressionParametersChangedDuringARunReachTheNextUpload(
     QTRY_VERIFY_WITH_TIMEOUT(live.run().fieldUploaded(), 30000);
     QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.37) < 1e-6);
     QCOMPARE(commands.last().at(1).toInt(), int(comms::station::RunController::CommandState::Acknowledged));
+
+    // A step undone before its plan is made: the robot still holds the uploaded plan, and the
+    // run says so again (it stayed "not uploaded", with no message why).
+    QTest::keyClick(cell, Qt::Key_Up); // 0.42 m
+    QVERIFY(live.run().planningField());
+    QVERIFY(!live.run().fieldUploaded());
+    QTest::keyClick(cell, Qt::Key_Down); // 0.37 m again
+    QVERIFY(!live.run().planningField());
+    QVERIFY(live.run().fieldUploaded());
+    QVERIFY(std::abs(live.run().plannedParams().cell_m - 0.37) < 1e-6);
 }
 
 // Parameters the robot cannot plan with left the run holding the old plan (and an upload of it
@@ -219,6 +229,18 @@ void TestStationUpload::regressionParametersTheRobotCannotRunLeaveNothingToRun()
     // Back to the robot's values: the run holds the field again.
     QTest::mouseClick(s.window()->findChild<QPushButton*>(QStringLiteral("robotValuesButton")), Qt::LeftButton);
     QTRY_VERIFY(run.hasField());
+
+    // Regression: an edit back to refused values while another edit's plan was being made let
+    // that plan land, and Upload would have sent values the desk no longer showed.
+    clearance->setValue(2.0);
+    QTRY_VERIFY(!run.hasField() && !run.planningField());
+    clearance->setValue(0.2); // plannable: its plan is being made...
+    QVERIFY(run.planningField());
+    clearance->setValue(2.0); // ...and the operator is back at the refused value
+    QVERIFY(!run.planningField());
+    QTest::qWait(500);
+    QVERIFY(!run.hasField());
+    QVERIFY(s.planning()->robotPlanText().isEmpty());
 }
 
 // The station planned the robot's copy of the field on the GUI thread at every edit and every

@@ -318,6 +318,10 @@ void CameraPanel::flushSeries()
         Segment& seg = segment(k);
         seg.p->replace(k < p.size() ? p[k] : QList<QPointF>{});
         seg.ma->replace(k < ma.size() ? ma[k] : QList<QPointF>{});
+        // A lone frame between two gaps is a point (a line of one point draws nothing).
+        const bool lone = k < p.size() && p[k].size() == 1;
+        seg.p->setPointsVisible(lone);
+        seg.ma->setPointsVisible(lone);
     }
     segmentsShown_ = p.size();
     QList<QPointF> trig;

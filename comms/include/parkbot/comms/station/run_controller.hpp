@@ -75,6 +75,9 @@ public:
     void planField(const Field& field, const planning::PlannerParams& params);
     /// planField's plan is being made.
     bool planningField() const;
+    /// Drops the plan planField is making, if any: the run keeps what it holds (and its upload,
+    /// if the edit had undone it); an Upload waiting for the plan fails, saying why.
+    void cancelFieldPlan();
     bool hasField() const { return field_.has_value(); }
     /// What the robot would be sent: the field's GeoJSON and the PLAN_* values, as one text;
     /// equal keys plan the same.
@@ -121,9 +124,11 @@ signals:
     void commandChanged(const QString& key, int state, int attempts, double latency_ms, const QString& detail);
     /// Upload progress: RobotPreparation::Step as int and its name.
     void uploadStep(int step, const QString& name);
-    /// setField() planned a field (true) or could not (false).
+    /// The run took a field (setField, or planField's plan made) or dropped it (one that cannot
+    /// be planned).
     void fieldLoadedChanged(bool loaded);
     /// planField's field cannot be planned with its parameters: why (the run holds no field now).
+    /// Not for setField, which answers its caller itself.
     void fieldRefused(const QString& error);
     void fieldUploadedChanged(bool uploaded);
     void digestsAgreeChanged(bool agree);
@@ -142,8 +147,9 @@ private:
     void openTrial();
     void endTrial(const QString& outcome, const QString& error = {});
     void setUploaded(bool uploaded, bool agree);
-    /// The run's field becomes this copy (planned) or none (copy.error, said in the messages).
-    bool take(const RobotCopy& copy, const QString& key);
+    /// The run's field becomes this copy or none (copy.error, said in the messages); planned:
+    /// planField's job made it (else setField). An upload of the field it replaces ends.
+    bool take(const RobotCopy& copy, const QString& key, bool planned);
     void sendEStop();
     void setEStopOwed(bool owed);
     /// A robot STATUSTEXT "<command> refused: <reason>": the reason goes on that command's
@@ -176,6 +182,7 @@ private:
     RobotCopyPlanner* copyPlanner_ = nullptr;
     QString jobKey_;          ///< planKey of the field copyPlanner_ is planning
     bool uploadOwed_ = false; ///< Upload was pressed while the field was being planned
+    bool resumeUpload_ = false; ///< an edit undid the upload of the field the run still holds
     std::optional<Field> plannedField_;
     planning::PlannerParams plannedParams_;
     RobotPreparation* preparation_ = nullptr;

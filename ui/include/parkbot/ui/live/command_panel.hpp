@@ -1,7 +1,8 @@
 #pragma once
 // The operator's commands with their outcomes. Commands that move the robot (arm, start, resume,
 // rake cycle, brush, clear e-stop) are HoldButtons: press and hold 1 s. E-STOP never asks: it is
-// always visible and enabled, acts on press, and F1 triggers it from anywhere in the application
+// enabled, acts on press, is visible unless the window carries its own (setEStopInWindow), and
+// F1 triggers it from anywhere in the application
 // (Qt::ApplicationShortcut; F1 because no text field or button takes it, unlike Space). A latched
 // e-stop is shown in words until it is cleared. Each command's outcome (in the answers line and
 // the button's tooltip) says pending (with retries), acknowledged (with latency) or failed (with
