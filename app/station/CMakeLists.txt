@@ -4,6 +4,8 @@ add_library(parkbot_station STATIC
   station.cpp
   station.hpp
   station_live.cpp
+  station_live_field.cpp
+  mission_under_way.hpp
   station_live.hpp
   station_review.cpp
   station_review.hpp

@@ -1,5 +1,7 @@
 #include "station_live.hpp"
 
+#include "mission_under_way.hpp"
+
 #include "parkbot/autonomy/autonomy.hpp"
 #include "parkbot/comms/gnss/rtk_corrections_session.hpp"
 #include "parkbot/comms/link/mavlink_link.hpp"
@@ -67,30 +69,6 @@ constexpr int kWarning = 4;
 constexpr int kInfo = 6;
 const char* kSettingsSigning = "connection/signing";
 
-bool isMoving(int missionState)
-{
-    using mission::MissionState;
-    return missionState == int(MissionState::Running) || missionState == int(MissionState::Picking);
-}
-
-/// The robot's own state is a mission under way (running, picking, paused or holding).
-bool isOnMission(int missionState)
-{
-    using mission::MissionState;
-    return isMoving(missionState) || missionState == int(MissionState::Paused) || missionState == int(MissionState::Holding);
-}
-
-/// A mission the robot may still be running: its state in the readiness line, or (the robot
-/// not heard) the last state it reported.
-bool missionUnderWay(int readinessState, int lastMissionState)
-{
-    using comms::station::ReadinessState;
-    using mission::MissionState;
-    if (readinessState == int(ReadinessState::Running) || readinessState == int(ReadinessState::Paused))
-        return true;
-    const bool unheard = readinessState == int(ReadinessState::LinkLost) || readinessState == int(ReadinessState::EStopNotDelivered);
-    return unheard && isOnMission(lastMissionState);
-}
 } // namespace
 
 StationLive::StationLive(ui::MainWindow& window, ui::livemap::MessagesPanel& messages, QObject* parent)
@@ -483,99 +461,6 @@ void StationLive::onSnapshot(const comms::station::RobotSnapshot& s)
     }
     if (s.hasPose && s.fixType >= 2)
         rtkPanel_->setRoverPosition(s.lat_deg, s.lon_deg, 0.0); // the panel shows it and hands it on (GGA)
-}
-
-void StationLive::setField(const std::optional<Field>& field, const planning::PlannerParams& params)
-{
-    if (!field)
-        return;
-    if (missionUnderWay(int(live_->readiness().report().state), missionState_)) {
-        // The robot runs the field it has; this one is given to the run once it ends (before,
-        // it never was: an upload after the run sent the old field, and agreed).
-        pending_ = PendingField{*field, params};
-        live_->run().cancelFieldPlan(); // one started before the mission must not land in it
-        requested_.reset();
-        emit robotPlanChanged(std::nullopt);
-        return;
-    }
-    pending_.reset();
-    comms::station::RunController& run = live_->run();
-    const QString key = comms::station::RunController::planKey(*field, params);
-    if (key == refusedKey_) {
-        // Said once (every edit reaches here twice: validity and problems). A plan of an edit
-        // since is not wanted any more: it landed, and Upload sent a field the desk no longer showed.
-        run.cancelFieldPlan();
-        requested_.reset();
-        emit robotPlanChanged(std::nullopt);
-        return;
-    }
-    // Edits faster than their plans: an upload undone by the first still needs its warning.
-    const bool wasUploaded = run.fieldUploaded() || (requested_ && requested_->wasUploaded);
-    requested_ = RequestedField{*field, params, key, wasUploaded};
-    run.planField(*field, params); // robotCopyReady or robotCopyRefused when planned, off the GUI thread
-    if (!run.planningField())
-        robotCopyReady(); // the run holds it already (the demo set it, or an edit was undone)
-}
-
-void StationLive::robotCopyReady()
-{
-    comms::station::RunController& run = live_->run();
-    if (!requested_)
-        return;
-    if (run.fieldKey() != requested_->key) {
-        if (!run.planningField()) // the run took another field (the demo's): this request is over
-            requested_.reset();
-        return;
-    }
-    const RequestedField r = *std::exchange(requested_, std::nullopt);
-    if (r.key != planKey_) {
-        const QString geojson = QString::fromStdString(writeFieldDocument(FieldFormat::GeoJson, {r.field}));
-        if (r.wasUploaded)
-            report(kWarning, geojson == fieldGeoJson_ ? tr("The planner's parameters changed after the upload: upload the field again.")
-                                                     : tr("The field changed after the upload: upload it again."));
-        refusedKey_.clear();
-        field_ = r.field;
-        fieldGeoJson_ = geojson;
-        planKey_ = r.key;
-        params_ = r.params;
-        // The map keeps a finished run's coverage until the next upload (a change after an
-        // e-stop or Done emptied it just when the operator looks at what was covered).
-        if (coverage_->coveredCells() > 0)
-            coverageGridOwed_ = true;
-        else
-            showPlannedGrid();
-    }
-    emit robotPlanChanged(robotPlanReport());
-}
-
-void StationLive::robotCopyRefused(const QString& error)
-{
-    if (!requested_)
-        return;
-    refusedKey_ = requested_->key;
-    planKey_.clear();
-    requested_.reset();
-    report(kWarning, tr("The robot cannot plan this field with these parameters: %1").arg(error));
-    emit robotPlanChanged(std::nullopt);
-}
-
-void StationLive::showPlannedGrid()
-{
-    coverageGridOwed_ = false;
-    if (const planning::CoveragePlan* plan = live_->run().stationPlan(); plan && field_) {
-        try {
-            coverage_->setGrid(plan->grid, field_->frame());
-        } catch (const Error& e) {
-            report(kWarning, QString::fromUtf8(e.what()));
-        }
-    }
-}
-
-std::optional<planning::PlanReport> StationLive::robotPlanReport() const
-{
-    if (const planning::CoveragePlan* plan = live_->run().stationPlan())
-        return plan->report;
-    return std::nullopt;
 }
 
 bool StationLive::connectTo(const QString& url)
