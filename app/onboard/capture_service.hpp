@@ -41,19 +41,17 @@ public:
     CaptureService(comms::vehicle::RobotEndpoint& endpoint, const QString& dir, QObject* parent = nullptr);
     ~CaptureService() override;
 
-    /// A label is set: camera frames are being considered (compute their captureContext).
-    bool active() const { return capture_ && capture_->label() != CaptureLabel::Off; }
-    /// Counts one camera frame taken where; true when it is to be saved (render it, then save()).
-    bool takesFrame(const dataset::CaptureRow& where) { return capture_ && capture_->takesFrame() && worthSaving(where); }
+    /// Counts one camera frame; true when it is one in CAP_EVERY (then ask worthSaving).
+    bool takesFrame() { return capture_ && capture_->takesFrame(); }
+    /// False for a frame of a patch standing still since the last one saved, kept sooner than
+    /// CAP_STILL_S after it (0: every frame is kept). Asked before rendering the frame.
+    bool worthSaving(const dataset::CaptureRow& where);
     void save(const cv::Mat& bgr, const dataset::CaptureRow& where);
     /// Status and errors out (call every control step; the status goes out at its stream rate).
     void poll(double robotTime_s);
 
 private:
     void onParameter(const QString& name, float value);
-    /// False for a frame of a patch standing still since the last one saved, kept sooner than
-    /// CAP_STILL_S after it (0: every frame is kept).
-    bool worthSaving(const dataset::CaptureRow& where);
 
     comms::vehicle::RobotEndpoint& endpoint_;
     std::unique_ptr<FrameCapture> capture_;

@@ -176,9 +176,9 @@ void HardwareMissionRunner::onFrame(const cv::Mat& bgr)
     lastFrame_s_ = now_s();
     if (autonomy_->wantsFrames())
         autonomy_->addFrame(lastFrame_s_, bgr);
-    if (capture_.active()) {
+    if (capture_.takesFrame()) {
         const dataset::CaptureRow where = captureContext(lastFrame_s_, *autonomy_, field_);
-        if (capture_.takesFrame(where))
+        if (capture_.worthSaving(where))
             capture_.save(bgr, where);
     }
 }

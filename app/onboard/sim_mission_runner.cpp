@@ -320,9 +320,9 @@ bool SimMissionRunner::stepOnce()
         autonomy_->addGnss(fix);
     }
     std::optional<dataset::CaptureRow> where;
-    if (s.frameDue && capture_.active())
+    if (s.frameDue && capture_.takesFrame())
         where = captureContext(t, *autonomy_, field_);
-    const bool capture = where && capture_.takesFrame(*where); // before rendering: a still robot's is skipped
+    const bool capture = where && capture_.worthSaving(*where); // before rendering: a still robot's is skipped
     if (s.frameDue && (autonomy_->wantsFrames() || capture)) { // rendered once for both
         const cv::Mat frame = rig_->renderFrame();
         if (autonomy_->wantsFrames())

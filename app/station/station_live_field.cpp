@@ -46,7 +46,7 @@ void StationLive::setField(const std::optional<Field>& field, const planning::Pl
     // Edits faster than their plans: an upload undone by the first still needs its warning.
     const bool wasUploaded = run.fieldUploaded() || (requested_ && requested_->wasUploaded);
     requested_ = RequestedField{*field, params, key, wasUploaded};
-    run.planField(*field, params); // robotCopyReady or robotCopyRefused when planned, off the GUI thread
+    run.planField(*field, params, key); // robotCopyReady or robotCopyRefused when planned, off the GUI thread
     if (!run.planningField())
         robotCopyReady(); // the run holds it already (the demo set it, or an edit was undone)
 }

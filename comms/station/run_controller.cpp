@@ -126,7 +126,12 @@ bool RunController::setField(const Field& field, const planning::PlannerParams& 
 
 void RunController::planField(const Field& field, const planning::PlannerParams& params)
 {
-    const QString key = planKey(field, params);
+    planField(field, params, planKey(field, params));
+}
+
+void RunController::planField(const Field& field, const planning::PlannerParams& params, const QString& key)
+{
+    Q_ASSERT(key == planKey(field, params));
     if (copyPlanner_->busy() && key == jobKey_)
         return;
     if (field_ && key == fieldKey_) {

@@ -58,7 +58,7 @@ struct Setup {
             where.east_m = east_m + speed_mps * k * 0.05;
             where.north_m = 3.0;
             where.heading_deg = 90.0;
-            kept += capture.takesFrame(where) ? 1 : 0;
+            kept += (capture.takesFrame() && capture.worthSaving(where)) ? 1 : 0;
         }
         return kept;
     }
@@ -79,7 +79,7 @@ void TestCaptureService::regressionAStandingRobotKeepsOneFrameInItsStillInterval
     QVERIFY(s.links.introduce());
     QVERIFY(s.set("CAP_EVERY", 1, vehicle::kParamInt32));
     QVERIFY(s.set("CAP_LABEL", 1, vehicle::kParamUint8));
-    QTRY_VERIFY(s.capture.active());
+    QTRY_VERIFY(s.capture.takesFrame()); // the label has reached it (this frame is not counted below)
     // 10 s standing: the first frame, then one each 2 s (the default CAP_STILL_S).
     QCOMPARE(s.framesKept(100.0, 10.0, 5.0, 0.0), 5);
     QTRY_VERIFY(s.robotTexts.contains(QStringLiteral("capture: standing still, 1 frame in 2 s")));
@@ -93,7 +93,7 @@ void TestCaptureService::regressionAStandingRobotKeepsOneFrameInItsStillInterval
         where.east_m = 9.0;
         where.north_m = 3.0;
         where.heading_deg = 90.0 + 3.0 * k;
-        turned += s.capture.takesFrame(where) ? 1 : 0;
+        turned += (s.capture.takesFrame() && s.capture.worthSaving(where)) ? 1 : 0;
     }
     QCOMPARE(turned, 10); // 6 degrees apart
     // Said once, for the standstill: not for a slow robot's frames between two kept ones (it

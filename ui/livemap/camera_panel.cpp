@@ -316,6 +316,8 @@ void CameraPanel::flushSeries()
     }
     for (std::size_t k = 0; k < std::max(p.size(), segments_.size()); ++k) {
         Segment& seg = segment(k);
+        if (k >= p.size() && seg.p->count() == 0)
+            continue; // emptied at an earlier flush: nothing to redraw
         seg.p->replace(k < p.size() ? p[k] : QList<QPointF>{});
         seg.ma->replace(k < ma.size() ? ma[k] : QList<QPointF>{});
         // A lone frame between two gaps is a point (a line of one point draws nothing).

@@ -73,6 +73,9 @@ public:
     /// run holds already, or is planning already, change nothing. A newer call, or setField,
     /// supersedes a plan still being made.
     void planField(const Field& field, const planning::PlannerParams& params);
+    /// As above, with key = planKey(field, params) from a caller that has it (a field's GeoJSON
+    /// is written for it: the station's editor would write it twice per edit).
+    void planField(const Field& field, const planning::PlannerParams& params, const QString& key);
     /// planField's plan is being made.
     bool planningField() const;
     /// Drops the plan planField is making, if any: the run keeps what it holds (and its upload,
