@@ -367,6 +367,10 @@
         <source>capture standing still: every frame</source>
         <translation>Aufnahme im Stillstand: jedes Frame</translation>
     </message>
+    <message>
+        <source>the robot did not report CAP_STILL_S (%1)</source>
+        <translation>der Roboter hat CAP_STILL_S nicht gemeldet (%1)</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::ConnectionManager</name>
@@ -1224,6 +1228,10 @@ Verworfen: %3 · %4</translation>
         <source>While the robot stands still its frames are copies of one picture: keep one in this many seconds until it moves 5 cm or turns 5° (lowest: every frame)</source>
         <translation>Steht der Roboter still, sind seine Frames Kopien eines Bildes: eines in so vielen Sekunden behalten, bis er 5 cm fährt oder sich um 5° dreht (kleinster Wert: jedes Frame)</translation>
     </message>
+    <message>
+        <source>Standing still: %1; a robot without it saves every frame it is set to</source>
+        <translation>Im Stillstand: %1; ein Roboter ohne diesen Parameter speichert jedes eingestellte Frame</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::live::CommandPanel</name>
@@ -1608,10 +1616,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <source>in %1 + out %2 = %3 of %4 KB/s</source>
-        <translation>ein %1 + aus %2 = %3 von %4 KB/s</translation>
-    </message>
-    <message>
         <source>robot: not reported</source>
         <translation>Roboter: nicht gemeldet</translation>
     </message>
@@ -1723,6 +1727,10 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>ZULETZT BEKANNT (%1):
 %2
 %3 · %4</translation>
+    </message>
+    <message>
+        <source>%1 of %2 KB/s (in %3, out %4)</source>
+        <translation>%1 von %2 KB/s (ein %3, aus %4)</translation>
     </message>
 </context>
 <context>

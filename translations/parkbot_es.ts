@@ -367,6 +367,10 @@
         <source>capture standing still: every frame</source>
         <translation>captura parado: todos los fotogramas</translation>
     </message>
+    <message>
+        <source>the robot did not report CAP_STILL_S (%1)</source>
+        <translation>el robot no informó CAP_STILL_S (%1)</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::comms::station::ConnectionManager</name>
@@ -1224,6 +1228,10 @@ Descartados: %3 · %4</translation>
         <source>While the robot stands still its frames are copies of one picture: keep one in this many seconds until it moves 5 cm or turns 5° (lowest: every frame)</source>
         <translation>Con el robot parado sus fotogramas son copias de una sola imagen: guardar uno cada tantos segundos hasta que avance 5 cm o gire 5° (mínimo: todos los fotogramas)</translation>
     </message>
+    <message>
+        <source>Standing still: %1; a robot without it saves every frame it is set to</source>
+        <translation>Parado: %1; un robot sin este parámetro guarda cada fotograma que se le indica</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::ui::live::CommandPanel</name>
@@ -1608,10 +1616,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <source>in %1 + out %2 = %3 of %4 KB/s</source>
-        <translation>entrada %1 + salida %2 = %3 de %4 KB/s</translation>
-    </message>
-    <message>
         <source>robot: not reported</source>
         <translation>robot: no informado</translation>
     </message>
@@ -1723,6 +1727,10 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>ÚLTIMO CONOCIDO (%1):
 %2
 %3 · %4</translation>
+    </message>
+    <message>
+        <source>%1 of %2 KB/s (in %3, out %4)</source>
+        <translation>%1 de %2 KB/s (entrada %3, salida %4)</translation>
     </message>
 </context>
 <context>

@@ -38,6 +38,8 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace parkbot::station {
 
 namespace {
@@ -434,8 +436,13 @@ void Station::arrangeDocks()
     problems->raise();
     window_->addDockWidget(Qt::BottomDockWidgetArea, dock("dockMessages"));
     // Widths from the screenshots (scripts/screenshot, 1600 x 1000): the status panel's values
-    // and the planning results fit at 460 px; the field check and camera at 300.
-    window_->resizeDocks({problems, planning}, {300, 470}, Qt::Horizontal);
+    // and the planning results fit at 460 px; the field check and camera at 300. A wider screen
+    // gives the camera a fifth of it (at 1920 px the map had white margins beside a 300 px
+    // camera whose chart and detections needed scrolling). Before the window is first shown
+    // its width is not yet the screen's, which it will take.
+    const QScreen* screen = window_->screen();
+    const int windowWidth = window_->isVisible() || !screen ? window_->width() : screen->availableGeometry().width();
+    window_->resizeDocks({problems, planning}, {std::clamp(windowWidth / 5, 300, 420), 470}, Qt::Horizontal);
     window_->resizeDocks({dock("dockMessages")}, {130}, Qt::Vertical);
     // Supervising, the commands get room for all nine buttons and their answers at 768 px;
     // at the desk (no robot yet) the planning panel takes more of it.

@@ -57,6 +57,8 @@ void CaptureController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSess
     markStale();
     if (params_ && still_s_) // the operator's choice, whatever this robot started with
         send({"CAP_STILL_S", static_cast<float>(*still_s_), vehicle::kParamReal32});
+    else if (params_) // the panel shows what this robot does, not the usual default
+        send({"CAP_STILL_S", 0.0f, vehicle::kParamReal32, true});
 }
 
 void CaptureController::setLabel(int label)
@@ -97,6 +99,14 @@ void CaptureController::next()
     const Request r = waiting_.front();
     waiting_.erase(waiting_.begin());
     inFlight_ = true; // this client is ours alone, and one request at a time: set() is never refused as busy
+    if (r.read) {
+        params_->read(r.name, [this, r](const vehicle::ParamResult& result) {
+            inFlight_ = false;
+            finishRead(r, result);
+            next();
+        });
+        return;
+    }
     params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {
         inFlight_ = false;
         const bool isLabel = r.name == "CAP_LABEL";
@@ -112,6 +122,16 @@ void CaptureController::next()
         }
         next();
     });
+}
+
+void CaptureController::finishRead(const Request& r, const vehicle::ParamResult& result)
+{
+    if (still_s_ || r.name != "CAP_STILL_S")
+        return; // the operator chose meanwhile: that value is on its way to the robot
+    if (result.ok && !result.values.empty())
+        emit stillIntervalRead(true, double(result.values.front().value), {});
+    else
+        emit stillIntervalRead(false, 0.0, tr("the robot did not report CAP_STILL_S (%1)").arg(result.error));
 }
 
 void CaptureController::onFrame(const mavlink::Frame& frame)

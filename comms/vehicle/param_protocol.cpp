@@ -181,6 +181,19 @@ bool ParamClient::set(const std::string& name, float value, std::uint8_t type, C
     return true;
 }
 
+bool ParamClient::read(const std::string& name, Callback done)
+{
+    if (refuse(done))
+        return false;
+    op_ = Op::Read;
+    done_ = std::move(done);
+    wanted_ = Parameter{name, 0.0f, 0};
+    retries_ = 0;
+    tick(); // sends the first PARAM_REQUEST_READ
+    ticker_->start();
+    return true;
+}
+
 void ParamClient::onFrame(const mavlink::Frame& frame)
 {
     if (op_ == Op::None || frame.sysid != targetSystem_)
@@ -189,6 +202,13 @@ void ParamClient::onFrame(const mavlink::Frame& frame)
     if (!v)
         return;
     Parameter p{mavlink::toString(v->param_id), v->param_value, v->param_type};
+    if (op_ == Op::Read) {
+        if (p.name == wanted_.name) {
+            got_ = {{0, p}};
+            finish(true, {});
+        }
+        return;
+    }
     if (op_ == Op::Set) {
         if (p.name != wanted_.name)
             return;
@@ -220,7 +240,7 @@ void ParamClient::tick()
         ticker_->stop();
         return;
     }
-    if (op_ == Op::Set && retries_ == 0 && !activity_.isValid()) {
+    if ((op_ == Op::Set || op_ == Op::Read) && retries_ == 0 && !activity_.isValid()) {
         // first transmission
     } else if (activity_.isValid() && activity_.elapsed() < options_.timeout_ms) {
         return;
@@ -229,13 +249,23 @@ void ParamClient::tick()
         finish(false, QStringLiteral("no answer from system %1 after %2 retries%3")
                           .arg(targetSystem_)
                           .arg(retries_)
-                          .arg(op_ == Op::List ? QStringLiteral(" (%1 of %2 parameters)").arg(got_.size()).arg(count_)
-                                               : QStringLiteral(" setting ") + QString::fromStdString(wanted_.name)));
+                          .arg(op_ == Op::List  ? QStringLiteral(" (%1 of %2 parameters)").arg(got_.size()).arg(count_)
+                               : op_ == Op::Read ? QStringLiteral(" reading ") + QString::fromStdString(wanted_.name)
+                                                 : QStringLiteral(" setting ") + QString::fromStdString(wanted_.name)));
         return;
     }
     if (activity_.isValid())
         ++retries_;
     activity_.start();
+    if (op_ == Op::Read) {
+        mavlink::msg::ParamRequestRead r;
+        r.param_index = -1; // by name
+        r.param_id = paramId(wanted_.name);
+        r.target_system = targetSystem_;
+        r.target_component = targetComponent_;
+        link_.send(r);
+        return;
+    }
     if (op_ == Op::Set) {
         mavlink::msg::ParamSet s;
         s.param_value = wanted_.value;

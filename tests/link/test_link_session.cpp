@@ -230,6 +230,24 @@ void TestLinkSession::parameters()
     QTRY_VERIFY_WITH_TIMEOUT(unknown.has_value(), 3000);
     QVERIFY(!unknown->ok);
     QVERIFY2(unknown->error.contains(QStringLiteral("NO_SUCH")), qPrintable(unknown->error));
+
+    // One by name: the value the robot keeps; a name it does not have fails, naming it.
+    std::optional<ParamResult> read, readUnknown;
+    QVERIFY(client.read("STC_CELL_M", [&](const ParamResult& r) { read = r; }));
+    QTRY_VERIFY_WITH_TIMEOUT(read.has_value(), 3000);
+    QVERIFY2(read->ok, qPrintable(read->error));
+    QCOMPARE(read->values.size(), std::size_t(1));
+    QCOMPARE(read->values[0].name, std::string("STC_CELL_M"));
+    QCOMPARE(read->values[0].value, 0.5f);
+    std::optional<ParamResult> refusedRead;
+    QVERIFY(client.read("PB_TEST_1", {}));
+    QVERIFY(!client.read("PB_TEST_2", [&](const ParamResult& r) { refusedRead = r; })); // one operation at a time
+    QVERIFY(refusedRead && !refusedRead->ok);
+    QTRY_VERIFY(!client.busy());
+    QVERIFY(client.read("NO_SUCH", [&](const ParamResult& r) { readUnknown = r; }));
+    QTRY_VERIFY_WITH_TIMEOUT(readUnknown.has_value(), 3000);
+    QVERIFY(!readUnknown->ok);
+    QVERIFY2(readUnknown->error.contains(QStringLiteral("reading NO_SUCH")), qPrintable(readUnknown->error));
 }
 
 QTEST_GUILESS_MAIN(TestLinkSession)

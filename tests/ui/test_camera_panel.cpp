@@ -2,7 +2,13 @@
 // apart by more than CameraPanel::kGap_s of robot time are drawn as separate segments.
 #include "parkbot/ui/livemap/camera_panel.hpp"
 
+#include <QChartView>
+#include <QLabel>
+#include <QLayout>
 #include <QLineSeries>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTreeWidget>
 #include <QTest>
 
 #include <random>
@@ -15,6 +21,7 @@ class TestCameraPanel : public QObject {
 private slots:
     void regressionAGapInTheFramesIsNotJoinedByALine();
     void manyGapsKeepTheNewestRunsApart();
+    void regressionADockTallEnoughShowsEveryPartWithoutScrolling();
 };
 
 // Regression: the chart joined the frame before a link outage to the first one after it with a
@@ -88,3 +95,42 @@ void TestCameraPanel::manyGapsKeepTheNewestRunsApart()
 
 QTEST_MAIN(TestCameraPanel)
 #include "test_camera_panel.moc"
+
+// Regression: at 1920 x 1080 the camera dock (300 x 480 px) scrolled to show the detections list,
+// with room for every part at its minimum height: the scroll area gave its word-wrapped content
+// the preferred height for its width. A shorter dock scrolls, never squeezes one part into another.
+void TestCameraPanel::regressionADockTallEnoughShowsEveryPartWithoutScrolling()
+{
+    CameraPanel panel;
+    panel.resize(300, 480);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QImage frame(96, 96, QImage::Format_RGB32);
+    frame.fill(Qt::darkGreen);
+    panel.setThumbnail(frame, 120.0);
+    for (int k = 0; k < 200; ++k)
+        panel.addFrameVerdict(110.0 + k * 0.05, k % 20 == 0 ? 0.9 : 0.1);
+    panel.addDetection(1, 115.0, parkbot::GeoPoint{47.0, 8.0, 0}, 0.97, frame);
+    panel.flushSeries();
+    auto* scroll = panel.findChild<QScrollArea*>(QStringLiteral("cameraScroll"));
+    QVERIFY(scroll);
+    const auto parts = [&panel] {
+        return QList<QWidget*>{panel.findChild<QWidget*>(QStringLiteral("cameraThumbnail")), panel.findChild<QChartView*>(QStringLiteral("cameraChart")),
+                               panel.findChild<QLabel*>(QStringLiteral("cameraChartKey")), panel.findChild<QLabel*>(QStringLiteral("cameraReadout")),
+                               panel.findChild<QTreeWidget*>(QStringLiteral("detectionList"))};
+    };
+    for (QWidget* w : parts())
+        QVERIFY(w);
+    QTRY_COMPARE(scroll->verticalScrollBar()->maximum(), 0);
+    // Short: it scrolls, and the parts stand one under the other at their minimum heights or more.
+    panel.resize(300, 330);
+    QTRY_VERIFY(scroll->verticalScrollBar()->maximum() > 0);
+    const QList<QWidget*> p = parts();
+    for (int i = 0; i < p.size(); ++i) {
+        QVERIFY2(p[i]->height() >= p[i]->minimumHeight(), qPrintable(p[i]->objectName()));
+        if (i > 0)
+            QVERIFY2(p[i - 1]->geometry().bottom() < p[i]->geometry().top(),
+                     qPrintable(QStringLiteral("%1 (bottom %2) over %3 (top %4)").arg(p[i - 1]->objectName()).arg(p[i - 1]->geometry().bottom())
+                                    .arg(p[i]->objectName()).arg(p[i]->geometry().top())));
+    }
+}

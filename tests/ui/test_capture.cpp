@@ -165,6 +165,33 @@ private slots:
         }
     }
 
+    // The panel showed 2 s (the usual default) for any robot, whatever the robot kept: one set to
+    // 7 s by an earlier station read "1 frame in 2 s" on the next. A controller never told a
+    // value asks the robot made active for its own, and the panel shows it without sending it.
+    void regressionThePanelShowsTheRobotsOwnStandingStillInterval()
+    {
+        QTemporaryDir tmp;
+        Rig rig({QStringLiteral("--capture-dir"), tmp.path() + QStringLiteral("/capture")});
+        QTRY_VERIFY_WITH_TIMEOUT(rig.panel.stateText().startsWith(QStringLiteral("Ready")), 15000);
+        rig.panel.stillBox()->setValue(7.0);
+        QTRY_VERIFY_WITH_TIMEOUT(rig.panel.outcomeText().contains(QStringLiteral("capture standing still: 1 frame in 7 s")), 5000);
+
+        CaptureController other; // another station's, on the same robot
+        CapturePanel otherPanel;
+        otherPanel.attach(&other);
+        QCOMPARE(otherPanel.stillBox()->value(), 2.0);
+        QSignalSpy read(&other, &CaptureController::stillIntervalRead);
+        QSignalSpy sent(&other, &CaptureController::requestFinished);
+        other.setVehicle(rig.station.connection().link(), rig.station.connection().activeVehicle());
+        QTRY_COMPARE_WITH_TIMEOUT(read.count(), 1, 5000);
+        QCOMPARE(read.first().at(0).toBool(), true);
+        QCOMPARE(read.first().at(1).toDouble(), 7.0);
+        QCOMPARE(otherPanel.stillBox()->value(), 7.0);
+        QTest::qWait(300);
+        QCOMPARE(sent.count(), 0); // shown, not sent back
+        QVERIFY(otherPanel.outcomeText().isEmpty());
+    }
+
     void aRobotWithoutACaptureFolderSaysWhy()
     {
         Rig rig({});

@@ -90,6 +90,7 @@ private slots:
     void regressionSupervisingShowsTheStatusTab();
     void regressionSupervisingGivesTheCameraTheLeftColumn();
     void resetPanelLayoutBringsEveryPanelBack();
+    void regressionTheReadinessBarIsPaintedInItsStatesColour();
 
 private:
     QTemporaryDir dir_;
@@ -714,3 +715,30 @@ void TestStationWindow::regressionLiveCameraJudgesByTheRobotsRule()
 
 QTEST_MAIN(TestStationWindow)
 #include "test_station_window.moc"
+
+// Seen on the screenshots: the readiness bar in the window's toolbar was painted white with black
+// text in every state (RUNNING, NOT CONNECTED...), the colour its state names never shown.
+void TestStationWindow::regressionTheReadinessBarIsPaintedInItsStatesColour()
+{
+    station::Station s(options());
+    QVERIFY(s.start());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    auto* bar = s.window()->findChild<ui::live::ReadinessBar*>(QStringLiteral("readinessBar"));
+    QVERIFY(bar);
+    QVERIFY(bar->stateText().contains(QStringLiteral("NOT CONNECTED")));
+    // The window as drawn, not the bar's own palette: a point inside the frame, past the text.
+    const QImage shot = s.window()->grab().toImage();
+    const QPoint inside = bar->mapTo(s.window(), QPoint(bar->width() - 8, bar->height() / 2));
+    const QColor seen = shot.pixelColor(s.window()->devicePixelRatio() * inside);
+    QVERIFY2(seen.lightness() < 100, qPrintable(QStringLiteral("the bar is drawn %1 at (%2, %3), not dark grey")
+                                                    .arg(seen.name()).arg(inside.x()).arg(inside.y())));
+    // And its words in white on it (they were black, the toolbar's button text).
+    auto* state = bar->findChildren<QLabel*>().value(0);
+    QVERIFY(state && state->text() == bar->stateText());
+    const QRect words(state->mapTo(s.window(), QPoint(0, 0)), state->size());
+    int light = 0;
+    for (int y = words.top(); y <= words.bottom(); ++y)
+        for (int x = words.left(); x <= words.right(); ++x)
+            light += shot.pixelColor(s.window()->devicePixelRatio() * QPoint(x, y)).lightness() > 200;
+    QVERIFY2(light > 50, qPrintable(QStringLiteral("%1 light pixels in the state's words").arg(light)));
+}

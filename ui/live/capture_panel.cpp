@@ -98,7 +98,7 @@ CapturePanel::CapturePanel(QWidget* parent) : QFrame(parent)
     still_->setRange(0.0, 600.0);
     still_->setDecimals(1);
     still_->setSingleStep(1.0);
-    still_->setValue(2.0); // the robot's default (CAP_STILL_S)
+    still_->setValue(2.0); // the robot's default (CAP_STILL_S) until a robot reports its own
     still_->setPrefix(tr("1 frame in "));
     still_->setSuffix(tr(" s"));
     still_->setSpecialValueText(tr("every frame"));
@@ -135,6 +135,7 @@ void CapturePanel::attach(comms::station::CaptureController* capture)
     connect(this, &CapturePanel::stillRequested, capture, &comms::station::CaptureController::setStillInterval);
     connect(capture, &comms::station::CaptureController::statusChanged, this, &CapturePanel::setStatus);
     connect(capture, &comms::station::CaptureController::requestFinished, this, &CapturePanel::showOutcome);
+    connect(capture, &comms::station::CaptureController::stillIntervalRead, this, &CapturePanel::showRobotStillInterval);
     connect(capture, &comms::station::CaptureController::robotSaid, this,
             [this](const QString& text) { setSteadyText(outcome_, tr("Robot: %1").arg(text)); });
     setStatus(capture->status());
@@ -220,6 +221,19 @@ void CapturePanel::showOutcome(bool ok, const QString& message)
     setSteadyText(outcome_, ok ? message : tr("Failed: %1").arg(message));
     if (!ok)
         setStatus(shown_); // the buttons go back to what the robot does
+}
+
+void CapturePanel::showRobotStillInterval(bool known, double seconds, const QString& why)
+{
+    if (!known) {
+        setSteadyText(outcome_, tr("Standing still: %1; a robot without it saves every frame it is set to").arg(why));
+        return;
+    }
+    if (still_->hasFocus())
+        return; // the operator is typing a value of their own
+    showing_ = true;
+    still_->setValue(seconds);
+    showing_ = false;
 }
 
 } // namespace parkbot::ui::live

@@ -41,6 +41,12 @@ ReadinessBar::ReadinessBar(QWidget* parent)
 {
     setObjectName(QStringLiteral("readinessBar"));
     setAutoFillBackground(true);
+    // Roles of its own: in a QToolBar a widget inherits the Button roles, and the colours set
+    // below for Window and WindowText were never drawn (the bar stood light grey in every state).
+    setBackgroundRole(QPalette::Window);
+    setForegroundRole(QPalette::WindowText);
+    state_->setForegroundRole(QPalette::WindowText);
+    reasons_->setForegroundRole(QPalette::WindowText);
     setFrameShape(QFrame::Box);
     setLineWidth(2);
     QFont big = font();

@@ -63,6 +63,7 @@ StatusPanel::StatusPanel(QWidget* parent)
         auto* v = new QLabel(QStringLiteral("\u2014"), this);
         v->setFont(big);
         v->setWordWrap(true);
+        v->setAlignment(Qt::AlignLeft | Qt::AlignTop); // a wrapped value starts on its title's line
         v->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         v->setMinimumWidth(120);
         v->setToolTip(tip);
@@ -72,12 +73,14 @@ StatusPanel::StatusPanel(QWidget* parent)
         values_.insert(key, v);
     };
     row(QStringLiteral("mode"), tr("Mission"), tr("The robot's mission state"));
+    // The link second: on a short screen the last rows need scrolling, and a failing link
+    // matters more than the figures below it.
+    row(QStringLiteral("link"), tr("Link"), tr("Frame loss, radio signal (RADIO_STATUS) and command round trip"));
     row(QStringLiteral("hacc"), tr("Accuracy"), tr("Horizontal accuracy the receiver reports (1 sigma)"));
     row(QStringLiteral("battery"), tr("Battery"), tr("Battery charge and voltage"));
     row(QStringLiteral("speed"), tr("Speed"), tr("Ground speed"));
     row(QStringLiteral("crosstrack"), tr("Cross-track"), tr("Distance from the planned path"));
     row(QStringLiteral("progress"), tr("Progress"), tr("Path legs done of all legs"));
-    row(QStringLiteral("link"), tr("Link"), tr("Frame loss, radio signal (RADIO_STATUS) and command round trip"));
     row(QStringLiteral("digest"), tr("Plan"), tr("The robot's plan digest against the station's"));
     row(QStringLiteral("bandwidth"), tr("Bandwidth"), tr("Bytes per second in and out against the 5 KB/s radio budget"));
     bandwidth_ = new QProgressBar(this);
@@ -184,11 +187,12 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
                         .arg(s.rssi < 0 ? tr("n/a") : QString::number(s.rssi))
                         .arg(s.roundTrip_ms < 0 ? tr("n/a") : tr("%1 ms").arg(decimal(s.roundTrip_ms, 0))));
     const double total = s.in_Bps + s.out_Bps;
-    set("bandwidth", tr("in %1 + out %2 = %3 of %4 KB/s")
-                         .arg(decimal(s.in_Bps / 1000, 2))
-                         .arg(decimal(s.out_Bps / 1000, 2))
+    // The total against the budget first; its parts after (the whole line wrapped in a 460 px dock).
+    set("bandwidth", tr("%1 of %2 KB/s (in %3, out %4)")
                          .arg(decimal(total / 1000, 2))
-                         .arg(decimal(s.budget_Bps / 1000, 1)));
+                         .arg(decimal(s.budget_Bps / 1000, 1))
+                         .arg(decimal(s.in_Bps / 1000, 2))
+                         .arg(decimal(s.out_Bps / 1000, 2)));
     const int percent = s.budget_Bps > 0 ? int(std::lround(100 * total / s.budget_Bps)) : 0;
     bandwidth_->setValue(std::clamp(percent, 0, 100));
     // Over the budget the bar cannot grow further, so it says so in words (and in colour).

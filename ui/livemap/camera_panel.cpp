@@ -52,7 +52,8 @@ public:
         update();
     }
     const QImage& image() const { return image_; }
-    QSize sizeHint() const override { return {300, 200}; }
+    // The height it keeps in a short dock (its row's height for the width); a taller dock gives it more.
+    QSize sizeHint() const override { return {200, 140}; }
 
 protected:
     void paintEvent(QPaintEvent*) override
@@ -77,6 +78,35 @@ private:
     QImage image_;
 };
 
+/// The scrolled content: as tall as the dock when its parts fit, as tall as its parts need when
+/// they do not. A QScrollArea gives word-wrapped content its preferred height for the width, and
+/// at 1080 px the detections list needed scrolling in a dock with room for all of it. The height
+/// needed is what QBoxLayout::setGeometry takes as each part's minimum: a part whose height
+/// follows its width needs that height, the others their minimum.
+class ShrinkToFitContent : public QWidget {
+public:
+    using QWidget::QWidget;
+    int heightForWidth(int width) const override
+    {
+        const auto* box = qobject_cast<const QBoxLayout*>(layout());
+        if (!box)
+            return QWidget::heightForWidth(width);
+        const QMargins margins = box->contentsMargins();
+        const int inner = width - margins.left() - margins.right();
+        int height = margins.top() + margins.bottom();
+        int parts = 0;
+        for (int i = 0; i < box->count(); ++i) {
+            QLayoutItem* item = box->itemAt(i);
+            if (item->isEmpty())
+                continue;
+            const int w = std::clamp(inner, item->minimumSize().width(), std::max(item->minimumSize().width(), item->maximumSize().width()));
+            height += item->hasHeightForWidth() ? item->heightForWidth(w) : item->minimumSize().height();
+            ++parts;
+        }
+        return height + std::max(0, parts - 1) * box->spacing();
+    }
+};
+
 CameraPanel::CameraPanel(QWidget* parent)
     : QWidget(parent)
 {
@@ -92,7 +122,7 @@ CameraPanel::CameraPanel(QWidget* parent)
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     outer->addWidget(scroll);
-    auto* content = new QWidget(scroll);
+    auto* content = new ShrinkToFitContent(scroll);
     content->setAutoFillBackground(true);
     scroll->setWidget(content);
     auto* layout = new QVBoxLayout(content);

@@ -21,6 +21,7 @@ class MavlinkLink;
 }
 namespace parkbot::comms::vehicle {
 class ParamClient;
+struct ParamResult;
 class VehicleSession;
 } // namespace parkbot::comms::vehicle
 
@@ -54,7 +55,8 @@ public:
     void setEvery(int every);
     /// While the camera's patch stands still, one frame saved in this many seconds (0..600;
     /// 0: every frame). Sent again to each robot that becomes active (its status does not carry
-    /// it, and a restarted robot starts at its default).
+    /// it, and a restarted robot starts at its default). Until it is set, each robot made
+    /// active is asked for its own value (stillIntervalRead).
     void setStillInterval(double seconds);
     const CaptureStatus& status() const { return status_; }
     bool busy() const { return inFlight_; }
@@ -63,6 +65,10 @@ signals:
     void statusChanged(const parkbot::comms::station::CaptureStatus& status);
     /// ok false: message says what the robot did (kept the old value, did not answer, none active).
     void requestFinished(bool ok, const QString& message);
+    /// The active robot's CAP_STILL_S as read from it (known false: it did not answer, e.g. a
+    /// robot whose software has no such parameter; why says so). Not sent once the operator
+    /// has chosen a value, which the robot is then given instead.
+    void stillIntervalRead(bool known, double seconds, const QString& why);
     /// The robot's own words on capture (its STATUSTEXTs that start with "capture"), e.g. why it stopped.
     void robotSaid(const QString& text);
 
@@ -71,7 +77,9 @@ private:
         std::string name;
         float value;
         std::uint8_t type;
+        bool read = false; ///< ask for the value instead of setting it
     };
+    void finishRead(const Request& r, const vehicle::ParamResult& result);
     void onFrame(const mavlink::Frame& frame);
     void send(Request r);
     void next();

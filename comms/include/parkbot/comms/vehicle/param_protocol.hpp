@@ -98,10 +98,13 @@ public:
     /// One operation at a time; false (and done called with an error) when busy.
     bool fetchAll(Callback done);
     bool set(const std::string& name, float value, std::uint8_t type, Callback done);
+    /// One parameter by name (PARAM_REQUEST_READ); a name the robot does not have gets no answer,
+    /// so it fails after the retries.
+    bool read(const std::string& name, Callback done);
     bool busy() const { return op_ != Op::None; }
 
 private:
-    enum class Op { None, List, Set };
+    enum class Op { None, List, Set, Read };
     void onFrame(const mavlink::Frame& frame);
     void tick();
     void finish(bool ok, QString error);
@@ -118,7 +121,7 @@ private:
     // List
     int count_ = -1;
     std::map<int, Parameter> got_;
-    // Set
+    // Set and Read (its name only)
     Parameter wanted_;
 };
 

@@ -38,6 +38,9 @@ public:
 public slots:
     void setStatus(const parkbot::comms::station::CaptureStatus& status);
     void showOutcome(bool ok, const QString& message);
+    /// The robot's own standing-still interval (CaptureController::stillIntervalRead), shown
+    /// without being sent back.
+    void showRobotStillInterval(bool known, double seconds, const QString& why);
 
 signals:
     /// 0 off, 1 trash, 2 no-trash
