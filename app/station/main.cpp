@@ -22,16 +22,23 @@ namespace {
 // and the records closed) and the process exits 0: a requested stop is not a failure.
 std::atomic<int> stopSignal{0};
 extern "C" void onStopSignal(int signal) { stopSignal = signal; }
-} // namespace
 
-int main(int argc, char* argv[])
+void setIdentity()
 {
-    QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("parkbot-station"));
-    QApplication::setOrganizationName(QStringLiteral("Parkbot"));
-    QApplication::setApplicationVersion(QStringLiteral(PARKBOT_VERSION_STRING));
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/parkbot.svg")));
+    QCoreApplication::setApplicationName(QStringLiteral("parkbot-station"));
+    QCoreApplication::setOrganizationName(QStringLiteral("Parkbot"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(PARKBOT_VERSION_STRING));
+}
 
+struct CommandLine {
+    parkbot::station::StationOptions options;
+    QString language; ///< empty: the system's
+};
+
+/// Parses and checks the command line (help and version printed here): -1 to go on, otherwise
+/// the exit code. Needs only a QCoreApplication, so it answers without a display.
+int parseCommandLine(const QCoreApplication& app, CommandLine& out)
+{
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Parkbot ground station: draw, check and plan fields on a map, supervise the robot over MAVLink,\n"
@@ -70,7 +77,7 @@ int main(int argc, char* argv[])
         err << "parkbot-station: --review --db " << parser.value(db) << ": no such file (trials recorded by the station or by parkbot trial --db create it)\n";
         return 2;
     }
-    parkbot::station::StationOptions options;
+    parkbot::station::StationOptions& options = out.options;
     options.fieldPath = parser.isSet(demoField) ? parser.value(demoField) : positional.value(0);
     options.databasePath = parser.value(db);
     options.linkUrl = parser.value(link);
@@ -86,10 +93,44 @@ int main(int argc, char* argv[])
             return 2;
         }
     }
+    if (parser.isSet(language))
+        out.language = parser.value(language);
+    return -1;
+}
+
+/// False when Qt could not open a window: no QT_QPA_PLATFORM and no X or Wayland display
+/// (QApplication would abort with a page on platform plugins).
+bool displayAvailable()
+{
+    return !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") || !qEnvironmentVariableIsEmpty("DISPLAY") ||
+           !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    CommandLine commandLine;
+    {
+        QCoreApplication cli(argc, argv);
+        setIdentity();
+        if (const int code = parseCommandLine(cli, commandLine); code >= 0)
+            return code;
+    }
+    if (!displayAvailable()) {
+        QTextStream(stderr) << "parkbot-station: no display (DISPLAY is not set): run it on a desktop, under xvfb-run, "
+                               "or with QT_QPA_PLATFORM=offscreen; parkbot trial runs a trial without one\n";
+        return 1;
+    }
+    QApplication app(argc, argv);
+    setIdentity();
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/parkbot.svg")));
+    const parkbot::station::StationOptions& options = commandLine.options;
+    QTextStream err(stderr);
 
     QTranslator translator;
-    const QLocale locale = parser.isSet(language) ? QLocale(parser.value(language)) : QLocale();
-    if (parser.isSet(language))
+    const QLocale locale = !commandLine.language.isEmpty() ? QLocale(commandLine.language) : QLocale();
+    if (!commandLine.language.isEmpty())
         QLocale::setDefault(locale); // numbers as the words: "0,50 m/s" with --language de
     if (translator.load(locale, QStringLiteral("parkbot"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         QApplication::installTranslator(&translator);

@@ -57,6 +57,7 @@
 #include <QMessageBox>
 #include <QComboBox>
 #include <QWheelEvent>
+#include <QProcess>
 #include <QPushButton>
 #include <QScreen>
 #include <QTest>
@@ -91,6 +92,7 @@ private slots:
     void regressionSupervisingGivesTheCameraTheLeftColumn();
     void resetPanelLayoutBringsEveryPanelBack();
     void regressionTheReadinessBarIsPaintedInItsStatesColour();
+    void regressionTheCommandLineIsAnsweredWithoutADisplay();
 
 private:
     QTemporaryDir dir_;
@@ -741,4 +743,38 @@ void TestStationWindow::regressionTheReadinessBarIsPaintedInItsStatesColour()
         for (int x = words.left(); x <= words.right(); ++x)
             light += shot.pixelColor(s.window()->devicePixelRatio() * QPoint(x, y)).lightness() > 200;
     QVERIFY2(light > 50, qPrintable(QStringLiteral("%1 light pixels in the state's words").arg(light)));
+}
+
+// Seen over SSH: `parkbot-station --help` with no display aborted ("could not connect to display",
+// "no Qt platform plugin could be initialized"), and so did a usage mistake, before a word of
+// help or of the mistake. The command line is answered before the window system is needed.
+void TestStationWindow::regressionTheCommandLineIsAnsweredWithoutADisplay()
+{
+    const auto run = [](const QStringList& args) {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("DISPLAY"));
+        env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+        p.setProcessEnvironment(env);
+        p.start(test::binary(QStringLiteral("parkbot-station")), args);
+        p.waitForFinished(20000);
+        return std::make_tuple(p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError()));
+    };
+    const auto [helpCode, helpOut, helpErr] = run({QStringLiteral("--help")});
+    QCOMPARE(helpCode, 0);
+    QVERIFY2(helpOut.contains(QStringLiteral("--demo")) && helpOut.contains(QStringLiteral("parkbot-station")), qPrintable(helpOut + helpErr));
+    const auto [versionCode, versionOut, versionErr] = run({QStringLiteral("--version")});
+    QCOMPARE(versionCode, 0);
+    QVERIFY2(versionOut.contains(QStringLiteral("parkbot-station")), qPrintable(versionOut + versionErr));
+    const auto [badCode, badOut, badErr] = run({QStringLiteral("--speed-up"), QStringLiteral("5")});
+    QCOMPARE(badCode, 2);
+    QVERIFY2(badErr.contains(QStringLiteral("--field and --speed-up belong to --demo")), qPrintable(badErr));
+    const auto [unknownCode, unknownOut, unknownErr] = run({QStringLiteral("--no-such-option")});
+    QCOMPARE(unknownCode, 1);
+    QVERIFY2(unknownErr.contains(QStringLiteral("no-such-option")), qPrintable(unknownErr));
+    // And the window itself, with no display, says so in one line rather than Qt's abort.
+    const auto [guiCode, guiOut, guiErr] = run({});
+    QCOMPARE(guiCode, 1);
+    QVERIFY2(guiErr.contains(QStringLiteral("parkbot-station: no display")), qPrintable(guiErr));
 }
