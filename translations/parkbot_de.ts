@@ -756,6 +756,10 @@
         <source>Area undefined (a ring crosses itself), perimeter %1</source>
         <translation>Fläche undefiniert (ein Ring kreuzt sich selbst), Umfang %1</translation>
     </message>
+    <message>
+        <source>Could not open the field %1: %2</source>
+        <translation>Das Feld %1 konnte nicht geöffnet werden: %2</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>

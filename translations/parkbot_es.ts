@@ -756,6 +756,10 @@
         <source>Area undefined (a ring crosses itself), perimeter %1</source>
         <translation>Área indefinida (un anillo se cruza a sí mismo), perímetro %1</translation>
     </message>
+    <message>
+        <source>Could not open the field %1: %2</source>
+        <translation>No se pudo abrir el campo %1: %2</translation>
+    </message>
 </context>
 <context>
     <name>parkbot::station::StationLive</name>

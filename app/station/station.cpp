@@ -492,9 +492,16 @@ bool Station::start(QString* error)
         live_->startDemo(options_.fieldPath, options_.demoSpeedUp);
         return true;
     }
-    if (!options_.fieldPath.isEmpty() && !openField(options_.fieldPath)) {
-        if (error)
-            *error = tr("Could not open the field %1").arg(options_.fieldPath);
+    if (!options_.fieldPath.isEmpty()) {
+        // The reason on standard error too, not only in the window's messages.
+        QString why;
+        const QMetaObject::Connection c =
+            connect(editor_, &ui::tools::FieldEditorController::errorOccurred, this, [&why](const QString& text) { why = text; });
+        const bool opened = openField(options_.fieldPath);
+        disconnect(c);
+        if (!opened && error)
+            *error = why.isEmpty() ? tr("Could not open the field %1").arg(options_.fieldPath)
+                                   : tr("Could not open the field %1: %2").arg(options_.fieldPath, why);
     }
     if (!options_.linkUrl.isEmpty() && !live_->connectTo(options_.linkUrl) && error)
         *error = tr("Could not open the link %1").arg(options_.linkUrl);

@@ -226,6 +226,14 @@ void TestStationWindow::badFieldFileGivesAVisibleMessage()
     const QString text = events.last().at(1).toString();
     QVERIFY2(text.contains(QStringLiteral("broken.geojson")), qPrintable(text));
     QVERIFY(!s.planning()->canPlan());
+
+    // From the command line the reason reaches standard error too (it said only "Could not open").
+    station::StationOptions o = options();
+    o.fieldPath = dir_.filePath(QStringLiteral("not-there.geojson"));
+    station::Station fromCommandLine(o);
+    QString error;
+    QVERIFY(fromCommandLine.start(&error));
+    QVERIFY2(error.contains(QStringLiteral("not-there.geojson")) && error.contains(QStringLiteral("No such file")), qPrintable(error));
 }
 
 // Found looking at the station as an operator: after opening a malformed field over a planned
