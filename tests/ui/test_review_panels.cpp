@@ -639,6 +639,22 @@ void TestReviewPanels::regressionATimelineMarkerForSeveralEventsCountsThem()
     timeline.setEvents({{t0 + 100'000'000, K::State, QStringLiteral("armed")}, {t0 + 300'000'000, K::State, QStringLiteral("paused")}});
     const auto alone = timeline.markerClusters(K::State);
     QCOMPARE(markerImage(alone[0].first), markerImage(alone[1].first));
+
+    // A count's badge stands right of its marker: the next marker keeps clear of it (a "10" sat
+    // over the next message marker on the review screen). Here three events 1.2 s apart, then one
+    // 1.2 marker widths after the first: badge and next marker are one cluster.
+    const qint64 perPixel_us = qint64(600'000'000 / (timeline.trackRight() - timeline.trackLeft()));
+    const qint64 step_us = qint64(1.2 * TimelineWidget::kMarker_px) * perPixel_us;
+    timeline.setEvents({{t0 + 100'000'000, K::Message, QStringLiteral("a")},
+                        {t0 + 100'000'000 + perPixel_us, K::Message, QStringLiteral("b")},
+                        {t0 + 100'000'000 + 2 * perPixel_us, K::Message, QStringLiteral("c")},
+                        {t0 + 100'000'000 + step_us, K::Message, QStringLiteral("d")}});
+    const auto crowded = timeline.markerClusters(K::Message);
+    QCOMPARE(crowded.size(), std::size_t(1));
+    QCOMPARE(crowded[0].second, 4);
+    // While two single markers that far apart stay two (no badge between them).
+    timeline.setEvents({{t0 + 100'000'000, K::Message, QStringLiteral("a")}, {t0 + 100'000'000 + step_us, K::Message, QStringLiteral("d")}});
+    QCOMPARE(timeline.markerClusters(K::Message).size(), std::size_t(2));
 }
 
 QTEST_MAIN(TestReviewPanels)

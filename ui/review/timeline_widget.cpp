@@ -256,7 +256,9 @@ std::vector<std::pair<int, int>> TimelineWidget::markerClusters(TimelineEventKin
         if (e.kind != kind)
             continue;
         const int x = xForTime(e.t_us);
-        if (!clusters.empty() && x - clusters.back().first < kMarker_px + 1)
+        // A cluster of several wears a count badge at its right: the next marker keeps clear of it.
+        const int reach = kMarker_px + 1 + (!clusters.empty() && clusters.back().second > 1 ? kBadgeReach_px : 0);
+        if (!clusters.empty() && x - clusters.back().first < reach)
             ++clusters.back().second;
         else
             clusters.emplace_back(x, 1);
