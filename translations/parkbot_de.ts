@@ -2007,10 +2007,6 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <translation>Alle als gesehen markieren</translation>
     </message>
     <message>
-        <source>Count every important message as seen</source>
-        <translation>Jede wichtige Meldung als gesehen zählen</translation>
-    </message>
-    <message>
         <source>No messages</source>
         <translation>Keine Meldungen</translation>
     </message>
@@ -2026,22 +2022,26 @@ serial:///dev/ttyUSB0?baud=57600  Telemetriefunk</translation>
         <source>station</source>
         <translation>Station</translation>
     </message>
-    <message numerus="yes">
-        <source>%n important message(s) not seen yet</source>
-        <translation>
-            <numerusform>%n wichtige Meldung noch nicht gesehen</numerusform>
-            <numerusform>%n wichtige Meldungen noch nicht gesehen</numerusform>
-        </translation>
+    <message>
+        <source>Messages came while you read back: scroll to the newest and follow new ones again</source>
+        <translation>Während Sie zurücklasen, kamen Meldungen: zur neuesten scrollen und neuen wieder folgen</translation>
     </message>
     <message>
-        <source>Scroll to the newest message and follow new ones again</source>
-        <translation>Zur neuesten Meldung blättern und neuen wieder folgen</translation>
+        <source>Important messages (warnings and worse) count as not seen until their row has been on screen for a second: this counts them all as seen</source>
+        <translation>Wichtige Meldungen (Warnungen und Schlimmeres) gelten als ungesehen, bis ihre Zeile eine Sekunde lang sichtbar war: dies zählt sie alle als gesehen</translation>
     </message>
     <message numerus="yes">
-        <source>%n new below: show the newest</source>
+        <source>%n new below</source>
         <translation>
-            <numerusform>%n neue darunter: die neueste zeigen</numerusform>
-            <numerusform>%n neue darunter: die neuesten zeigen</numerusform>
+            <numerusform>%n neue unten</numerusform>
+            <numerusform>%n neue unten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>⚠ Mark %n seen</source>
+        <translation>
+            <numerusform>⚠ %n quittieren</numerusform>
+            <numerusform>⚠ %n quittieren</numerusform>
         </translation>
     </message>
 </context>

@@ -2007,10 +2007,6 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <translation>Marcar todo como visto</translation>
     </message>
     <message>
-        <source>Count every important message as seen</source>
-        <translation>Contar todos los mensajes importantes como vistos</translation>
-    </message>
-    <message>
         <source>No messages</source>
         <translation>Sin mensajes</translation>
     </message>
@@ -2026,22 +2022,26 @@ serial:///dev/ttyUSB0?baud=57600  radio de telemetría</translation>
         <source>station</source>
         <translation>estación</translation>
     </message>
-    <message numerus="yes">
-        <source>%n important message(s) not seen yet</source>
-        <translation>
-            <numerusform>%n mensaje importante aún sin ver</numerusform>
-            <numerusform>%n mensajes importantes aún sin ver</numerusform>
-        </translation>
+    <message>
+        <source>Messages came while you read back: scroll to the newest and follow new ones again</source>
+        <translation>Llegaron mensajes mientras leía hacia atrás: ir al más reciente y seguir los nuevos</translation>
     </message>
     <message>
-        <source>Scroll to the newest message and follow new ones again</source>
-        <translation>Ir al mensaje más reciente y volver a seguir los nuevos</translation>
+        <source>Important messages (warnings and worse) count as not seen until their row has been on screen for a second: this counts them all as seen</source>
+        <translation>Los mensajes importantes (avisos y peores) cuentan como no vistos hasta que su fila ha estado en pantalla un segundo: esto los marca todos como vistos</translation>
     </message>
     <message numerus="yes">
-        <source>%n new below: show the newest</source>
+        <source>%n new below</source>
         <translation>
-            <numerusform>%n nuevo debajo: mostrar el más reciente</numerusform>
-            <numerusform>%n nuevos debajo: mostrar el más reciente</numerusform>
+            <numerusform>%n nuevo abajo</numerusform>
+            <numerusform>%n nuevos abajo</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>⚠ Mark %n seen</source>
+        <translation>
+            <numerusform>⚠ Marcar %n visto</numerusform>
+            <numerusform>⚠ Marcar %n vistos</numerusform>
         </translation>
     </message>
 </context>

@@ -8,6 +8,8 @@
 #include "parkbot/ui/wheel_guard.hpp"
 #include "parkbot/ui/local_number.hpp"
 
+#include <algorithm>
+
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -237,7 +239,15 @@ void MainWindow::updateCursorLabel(const GeoPoint& geo, QPointF scenePos)
 
 void MainWindow::showStatus(const QString& text, int timeout_ms)
 {
-    statusBar()->showMessage(text, timeout_ms);
+    // The message has the room left of the permanent figures (scale, cursor, coverage, signing)
+    // and was cut there mid-word ("Link lost: no frame from the ro"): it ends in an ellipsis
+    // instead; the whole text is in Messages.
+    int room = statusBar()->width();
+    for (const QWidget* w : statusBar()->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+        if (w->isVisible() && w->x() > 0)
+            room = std::min(room, w->x());
+    room -= 12; // the bar's margins
+    statusBar()->showMessage(statusBar()->fontMetrics().elidedText(text, Qt::ElideRight, std::max(room, 40)), timeout_ms);
 }
 
 void MainWindow::showAbout()

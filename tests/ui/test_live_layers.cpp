@@ -100,6 +100,7 @@ private slots:
     void messagesFilterBySeverityAndText();
     void messagesBadgeStaysUntilSeen();
     void regressionReadingBackSaysNewMessagesCame();
+    void regressionABurstOfMessagesIsFollowed();
     void panelsFitADockWithoutClippedText();
 };
 
@@ -700,6 +701,33 @@ void TestLiveLayers::regressionReadingBackSaysNewMessagesCame()
     QTest::mouseClick(panel.showNewestButton(), Qt::LeftButton);
     QCOMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
     QVERIFY(!panel.showNewestButton()->isVisible());
+}
+
+// Seen on the demo after a 10 s outage: "17 new below", the list no longer following the newest
+// though nobody had scrolled. The unseen badge had appeared and shrunk the list: fewer rows shown
+// moved the bottom away from where the list stood. Following stays the operator's choice, made by
+// scrolling; the list's own size and bursts of rows do not change it.
+void TestLiveLayers::regressionABurstOfMessagesIsFollowed()
+{
+    MessagesPanel panel;
+    panel.resize(700, 400);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    for (int i = 0; i < 40; ++i)
+        panel.addStationEvent(6, QStringLiteral("line %1").arg(i));
+    QTRY_VERIFY(panel.view()->verticalScrollBar()->maximum() > 5);
+    QTRY_COMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
+    QTest::qWait(100);
+    panel.resize(700, 200); // some five rows fewer
+    QTest::qWait(100);
+    for (int i = 0; i < 17; ++i) // no event processed in between
+        panel.addRobotStatusText(6, QStringLiteral("buffered %1").arg(i));
+    QVERIFY(!panel.showNewestButton()->isVisible());
+    QTest::qWait(100); // the list lays the rows out
+    QTRY_COMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
+    QVERIFY(!panel.showNewestButton()->isVisible());
+    const QModelIndex newest = panel.view()->model()->index(panel.view()->model()->rowCount() - 1, 0);
+    QVERIFY(panel.view()->viewport()->rect().intersects(panel.view()->visualRect(newest)));
 }
 
 void TestLiveLayers::messagesBadgeStaysUntilSeen()

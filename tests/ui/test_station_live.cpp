@@ -191,9 +191,19 @@ void TestStationLive::regressionEveryCommandFitsASmallScreensDock()
 void TestStationLive::regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost()
 {
     ui::live::StatusPanel panel;
+    panel.resize(460, 700);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
     RobotSnapshot s;
     panel.setSnapshot(s);
     QCOMPARE(panel.valueText(QStringLiteral("link")), QStringLiteral("\u2014"));
+    // The mission's value in lines of its font.
+    const auto modeLines = [&panel] {
+        for (const QLabel* l : panel.findChildren<QLabel*>())
+            if (l->text() == panel.valueText(QStringLiteral("mode")))
+                return double(l->height()) / QFontMetrics(l->font()).lineSpacing();
+        return -1.0;
+    };
     s.sysid = 1;
     s.linkAlive = true;
     s.fixType = 6;
@@ -205,6 +215,7 @@ void TestStationLive::regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost
     QVERIFY(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("RTK FIXED")));
     QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed)"));
     QVERIFY(panel.valueText(QStringLiteral("link")).contains(QStringLiteral("lost")));
+    QTRY_VERIFY(modeLines() > 0 && modeLines() < 1.5);
     s.linkAlive = false;
     s.lastHeard_s = 42.3;
     panel.setSnapshot(s);
@@ -212,12 +223,15 @@ void TestStationLive::regressionStatusPanelSaysItsValuesAreOldWhileTheLinkIsLost
              qPrintable(panel.valueText(QStringLiteral("fix"))));
     QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed) (last known, 42 s ago)"));
     QCOMPARE(panel.valueText(QStringLiteral("link")), QStringLiteral("NOTHING HEARD for 42 s"));
-    // Heard again: current values, current words.
+    QTRY_VERIFY2(modeLines() > 1.5, "the last-known mission wraps onto a second line at 460 px");
+    // Heard again: current values, current words, and (seen on the demo) the mission on one line
+    // again: it had kept the outage's two-line height, a blank line above Link.
     s.linkAlive = true;
     s.lastHeard_s = 0.1;
     panel.setSnapshot(s);
     QVERIFY(panel.valueText(QStringLiteral("fix")).startsWith(QStringLiteral("RTK FIXED")));
     QCOMPARE(panel.valueText(QStringLiteral("mode")), QStringLiteral("running (armed)"));
+    QTRY_VERIFY2(modeLines() < 1.5, qPrintable(QString::number(modeLines())));
 }
 
 // Regression: with no robot (or none that had sent NAV_CONTROLLER_OUTPUT) the status panel read

@@ -48,6 +48,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QStatusBar>
 #include <QTabBar>
 #include <QLabel>
 #include <QProgressBar>
@@ -59,9 +60,12 @@
 #include <QWheelEvent>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
+#include <QScrollArea>
 #include <QScreen>
 #include <QTest>
 #include <QTranslator>
+#include <QTreeView>
 
 using namespace parkbot;
 
@@ -93,6 +97,7 @@ private slots:
     void resetPanelLayoutBringsEveryPanelBack();
     void regressionTheReadinessBarIsPaintedInItsStatesColour();
     void regressionTheCommandLineIsAnsweredWithoutADisplay();
+    void regressionTheNewestMessagesAreOnScreenAtALaptopSize();
 
 private:
     QTemporaryDir dir_;
@@ -785,4 +790,51 @@ void TestStationWindow::regressionTheCommandLineIsAnsweredWithoutADisplay()
     const auto [guiCode, guiOut, guiErr] = run({});
     QCOMPARE(guiCode, 1);
     QVERIFY2(guiErr.contains(QStringLiteral("parkbot-station: no display")), qPrintable(guiErr));
+}
+
+// Seen on the demo at 1366 x 768: the Messages dock showed three rows ending a minute back, its
+// newest rows and the message detail below the window's edge: docks squeezed under their
+// contents' minimum are cut, not shrunk. At a laptop's 1366 x 740 every dock holds its contents.
+void TestStationWindow::regressionTheNewestMessagesAreOnScreenAtALaptopSize()
+{
+    station::StationOptions o = options();
+    o.linkUrl = QStringLiteral("udp://:%1").arg(comms::link::UdpTransport::freeLoopbackPort());
+    station::Station s(o);
+    QVERIFY(s.start());
+    s.window()->showNormal();
+    s.window()->resize(1366, 740);
+    QVERIFY(QTest::qWaitForWindowExposed(s.window()));
+    QTRY_COMPARE(s.window()->size(), QSize(1366, 740));
+    // The Messages dock needs no scrolling: the list scrolls within itself to its newest row.
+    auto* scroll = s.window()->findChild<QScrollArea*>(QStringLiteral("dockMessagesScroll"));
+    QVERIFY(scroll && scroll->widget());
+    QTRY_COMPARE(scroll->verticalScrollBar()->maximum(), 0);
+    auto* detail = s.window()->findChild<QLabel*>(QStringLiteral("messageDetail"));
+    QVERIFY(detail);
+    QVERIFY2(!detail->visibleRegion().isEmpty(), "the message detail is off the window");
+    // The newest of many messages is on screen, in the list and in full beside it.
+    auto* panel = s.window()->findChild<ui::livemap::MessagesPanel*>();
+    QVERIFY(panel);
+    QVERIFY(panel->detailBesideList());
+    for (int i = 0; i < 12; ++i)
+        panel->addStationEvent(6, QStringLiteral("event %1").arg(i));
+    auto* view = panel->findChild<QTreeView*>(QStringLiteral("messagesView"));
+    QVERIFY(view);
+    const QModelIndex newest = view->model()->index(view->model()->rowCount() - 1, 0);
+    QTRY_VERIFY(view->viewport()->rect().contains(view->visualRect(newest)));
+    QVERIFY(!view->visibleRegion().isEmpty());
+    QTRY_VERIFY2(detail->text().contains(QStringLiteral("event 11")), qPrintable(detail->text()));
+
+    // And a station message in the status bar ends in an ellipsis before the permanent figures
+    // instead of being cut mid-word under them.
+    s.window()->showStatus(QStringLiteral("Link lost: no frame from the robot for 3 s, and a long tail of words after that"));
+    QStatusBar* bar = s.window()->statusBar();
+    const QString shown = bar->currentMessage();
+    QVERIFY2(shown.endsWith(QChar(0x2026)), qPrintable(shown));
+    int firstFigure = bar->width();
+    for (const QWidget* w : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+        if (w->isVisible() && w->x() > 0)
+            firstFigure = std::min(firstFigure, w->x());
+    QVERIFY2(bar->fontMetrics().horizontalAdvance(shown) < firstFigure,
+             qPrintable(QStringLiteral("%1 px of text, the figures start at %2").arg(bar->fontMetrics().horizontalAdvance(shown)).arg(firstFigure)));
 }

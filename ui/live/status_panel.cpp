@@ -88,6 +88,7 @@ StatusPanel::StatusPanel(QWidget* parent)
     bandwidth_->setFormat(tr("%p % of the radio budget"));
     bandwidth_->setToolTip(values_.value(QStringLiteral("bandwidth"))->toolTip());
     grid->addWidget(bandwidth_, grid->rowCount(), 0, 1, 2);
+    outer->addStretch(1); // room to spare stays below, the badge keeps its lines' height
     setSnapshot({});
 }
 
@@ -135,6 +136,14 @@ void StatusPanel::setSnapshot(const comms::station::RobotSnapshot& s)
     // A robot not heard for a while: every value below is its last word, and says so (the
     // audit saw a green RTK FIXED and "running" on screen through a 100 s outage).
     const bool lost = s.sysid > 0 && !s.linkAlive;
+    // The outage's longer words ("... (last known, 42 s ago)") made rows taller; heard again,
+    // they give the room back (setSteadyText never shrinks by itself).
+    if (lost != shownLost_) {
+        shownLost_ = lost;
+        for (QLabel* v : std::as_const(values_))
+            if (v != fix_)
+                releaseSteadyHeight(v);
+    }
     const QString heardAgo = tr("%1 s ago").arg(decimal(std::max(0.0, s.lastHeard_s), 0));
     // Fix: colour AND words
     QColor bg = QColor(200, 0, 0), fg = Qt::white;

@@ -1,5 +1,6 @@
 #include "parkbot/ui/livemap/camera_panel.hpp"
 
+#include "parkbot/ui/fit_height.hpp"
 #include "parkbot/ui/steady_text.hpp"
 
 #include "parkbot/ui/scaled_font.hpp"
@@ -79,31 +80,14 @@ private:
 };
 
 /// The scrolled content: as tall as the dock when its parts fit, as tall as its parts need when
-/// they do not. A QScrollArea gives word-wrapped content its preferred height for the width, and
-/// at 1080 px the detections list needed scrolling in a dock with room for all of it. The height
-/// needed is what QBoxLayout::setGeometry takes as each part's minimum: a part whose height
-/// follows its width needs that height, the others their minimum.
+/// they do not (fit_height.hpp).
 class ShrinkToFitContent : public QWidget {
 public:
     using QWidget::QWidget;
     int heightForWidth(int width) const override
     {
-        const auto* box = qobject_cast<const QBoxLayout*>(layout());
-        if (!box)
-            return QWidget::heightForWidth(width);
-        const QMargins margins = box->contentsMargins();
-        const int inner = width - margins.left() - margins.right();
-        int height = margins.top() + margins.bottom();
-        int parts = 0;
-        for (int i = 0; i < box->count(); ++i) {
-            QLayoutItem* item = box->itemAt(i);
-            if (item->isEmpty())
-                continue;
-            const int w = std::clamp(inner, item->minimumSize().width(), std::max(item->minimumSize().width(), item->maximumSize().width()));
-            height += item->hasHeightForWidth() ? item->heightForWidth(w) : item->minimumSize().height();
-            ++parts;
-        }
-        return height + std::max(0, parts - 1) * box->spacing();
+        const int needed = neededHeightForWidth(layout(), width);
+        return needed >= 0 ? needed : QWidget::heightForWidth(width);
     }
 };
 

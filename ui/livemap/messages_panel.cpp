@@ -8,11 +8,13 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollBar>
 #include <QTimer>
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -117,6 +119,17 @@ QVariant MessageFilterProxy::data(const QModelIndex& index, int role) const
     return QSortFilterProxyModel::data(index, role);
 }
 
+namespace {
+/// The detail's lines are as many as its place holds, not as its text would like: a word-wrapped
+/// label asks a scroll area for its whole text's height, and the Messages dock then scrolled
+/// (its newest rows below the window's edge at 768 px).
+class DetailLabel : public QLabel {
+public:
+    using QLabel::QLabel;
+    bool hasHeightForWidth() const override { return false; }
+};
+} // namespace
+
 MessagesPanel::MessagesPanel(QWidget* parent)
     : QWidget(parent)
 {
@@ -137,7 +150,9 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     severityBox_->setToolTip(tr("Show messages of this severity and more severe ones"));
     for (int s = 7; s >= 0; --s)
         severityBox_->addItem(severityIcon(s, 16), s == 7 ? tr("All") : tr("%1 and worse").arg(severityName(s)), s);
-    severityBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // Not as wide as its longest item ("Emergency and worse"): the filters' row fits a 340 px dock.
+    severityBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    severityBox_->setMinimumContentsLength(10);
     filters->addWidget(severityBox_);
     textBox_ = new QLineEdit(this);
     textBox_->setObjectName(QStringLiteral("textFilter"));
@@ -147,24 +162,21 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     filters->addWidget(textBox_, 1);
     layout->addLayout(filters);
 
-    badge_ = new QLabel(this);
-    badge_->setObjectName(QStringLiteral("messagesBadge"));
-    badge_->setWordWrap(true);
-    badge_->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: black; border: 2px solid #b71c1c; border-radius: 4px; padding: 3px; font-weight: bold; }"));
-    badge_->setVisible(false);
-    layout->addWidget(badge_);
     // The buttons share the filters' row: a row of their own (with the badge) took one of the
     // two or three message rows a 768 px screen's dock shows.
     // Reading back stops the list following new messages; this says that some came, and goes
     // back to them (the audit's list sat two minutes behind without a hint).
     newestButton_ = new QPushButton(this);
     newestButton_->setObjectName(QStringLiteral("showNewestMessages"));
-    newestButton_->setToolTip(tr("Scroll to the newest message and follow new ones again"));
+    newestButton_->setToolTip(tr("Messages came while you read back: scroll to the newest and follow new ones again"));
     newestButton_->setVisible(false);
     filters->addWidget(newestButton_);
+    // The unseen count is on this button (and the dock's title): a badge of its own took a row,
+    // then too much of the filters' row in a narrow dock.
     ackButton_ = new QPushButton(tr("Mark all seen"), this);
     ackButton_->setObjectName(QStringLiteral("acknowledgeMessages"));
-    ackButton_->setToolTip(tr("Count every important message as seen"));
+    ackButton_->setToolTip(tr("Important messages (warnings and worse) count as not seen until their row has been on screen "
+                              "for a second: this counts them all as seen"));
     ackButton_->setEnabled(false);
     filters->addWidget(ackButton_);
 
@@ -181,25 +193,41 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     view_->header()->setSectionResizeMode(MessageLogModel::ColTime, QHeaderView::ResizeToContents);
     view_->header()->setSectionResizeMode(MessageLogModel::ColSeverity, QHeaderView::ResizeToContents);
     view_->header()->setSectionResizeMode(MessageLogModel::ColSource, QHeaderView::ResizeToContents);
-    layout->addWidget(view_, 1);
+    // Its header and two rows at least; it scrolls to its newest row itself.
+    const int row = std::max(view_->iconSize().height(), view_->fontMetrics().height()) + 4;
+    view_->setMinimumHeight(view_->header()->sizeHint().height() + 2 * row + 2 * view_->frameWidth());
+    body_ = new QBoxLayout(QBoxLayout::TopToBottom);
+    body_->setSpacing(4);
+    body_->addWidget(view_, 1);
+    layout->addLayout(body_, 1);
 
     // A narrow dock elides long texts in the table: the chosen message (or the newest one)
     // is always readable in full here.
-    detail_ = new QLabel(this);
+    detail_ = new DetailLabel(this);
     detail_->setObjectName(QStringLiteral("messageDetail"));
     detail_->setWordWrap(true);
+    detail_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     detail_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     detail_->setFrameShape(QFrame::StyledPanel);
     detail_->setMinimumHeight(detail_->fontMetrics().height() * 2 + 8);
-    layout->addWidget(detail_);
+    body_->addWidget(detail_);
     connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this] { showDetail(); });
     connect(newestButton_, &QPushButton::clicked, this, [this] {
+        following_ = true;
         view_->scrollToBottom();
         newBelow_ = 0;
         newestButton_->setVisible(false);
     });
+    // Following is the operator's choice, made by scrolling: rows appended move the bottom away
+    // without it (a burst of three, as a robot heard again sends, left the list behind).
+    // The list lays its rows out later than they are appended: the bottom moves when the range does.
+    connect(view_->verticalScrollBar(), &QScrollBar::rangeChanged, this, [this](int, int maximum) {
+        if (following_)
+            view_->verticalScrollBar()->setValue(maximum);
+    });
     connect(view_->verticalScrollBar(), &QScrollBar::valueChanged, this, [this](int value) {
-        if (value >= view_->verticalScrollBar()->maximum() - 2 && newBelow_ > 0) {
+        following_ = value >= view_->verticalScrollBar()->maximum() - 2;
+        if (following_ && newBelow_ > 0) {
             newBelow_ = 0;
             newestButton_->setVisible(false);
         }
@@ -213,7 +241,14 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     connect(severityBox_, &QComboBox::currentIndexChanged, this, [this] { proxy_->setMaxSeverity(severityBox_->currentData().toInt()); });
     connect(textBox_, &QLineEdit::textChanged, proxy_, &MessageFilterProxy::setText);
     connect(ackButton_, &QPushButton::clicked, this, &MessagesPanel::acknowledgeAll);
-    connect(proxy_, &QAbstractItemModel::modelReset, this, [this] { showDetail(); });
+    connect(proxy_, &QAbstractItemModel::modelReset, this, [this] {
+        // A new filter shows its newest rows and follows again.
+        following_ = true;
+        newBelow_ = 0;
+        newestButton_->setVisible(false);
+        QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
+        showDetail();
+    });
     connect(proxy_, &QAbstractItemModel::layoutChanged, this, [this] { showDetail(); });
     publishBadge();
     showDetail();
@@ -232,12 +267,11 @@ void MessagesPanel::addStationEvent(int severity, const QString& text)
 void MessagesPanel::onAppended(quint64 serial, int severity)
 {
     // Follow the newest message while the operator is at the bottom (not reading back).
-    QScrollBar* bar = view_->verticalScrollBar();
-    if (bar->value() >= bar->maximum() - 2) {
+    if (following_) {
         QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
     } else {
         ++newBelow_;
-        newestButton_->setText(tr("%n new below: show the newest", nullptr, newBelow_));
+        newestButton_->setText(tr("%n new below", nullptr, newBelow_));
         newestButton_->setVisible(true);
     }
     if (!view_->currentIndex().isValid())
@@ -277,6 +311,20 @@ void MessagesPanel::clear()
 {
     model_->clear();
     acknowledgeAll();
+}
+
+bool MessagesPanel::detailBesideList() const { return body_->direction() == QBoxLayout::LeftToRight; }
+
+void MessagesPanel::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    const bool beside = width() >= kSideBySide_px;
+    if (beside != detailBesideList())
+        body_->setDirection(beside ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+    // Beside the list: a third of the width, the list keeps the rest.
+    const int detailWidth = beside ? width() / 3 : QWIDGETSIZE_MAX;
+    if (detail_->maximumWidth() != detailWidth)
+        detail_->setMaximumWidth(detailWidth);
 }
 
 void MessagesPanel::showEvent(QShowEvent* event)
@@ -323,8 +371,10 @@ void MessagesPanel::publishBadge()
     if (n == lastPublished_)
         return;
     lastPublished_ = n;
-    badge_->setVisible(n > 0);
-    badge_->setText(tr("%n important message(s) not seen yet", nullptr, n));
+    ackButton_->setText(n > 0 ? tr("\u26A0 Mark %n seen", nullptr, n) : tr("Mark all seen"));
+    ackButton_->setStyleSheet(n > 0 ? QStringLiteral("QPushButton { background: #fff3cd; color: black; border: 2px solid #b71c1c;"
+                                                     " border-radius: 4px; padding: 2px 6px; font-weight: bold; }")
+                                    : QString());
     ackButton_->setEnabled(n > 0);
     emit unseenImportantChanged(n);
 }

@@ -22,4 +22,11 @@ inline void setSteadyText(QLabel* label, const QString& text)
         label->setMinimumHeight(h);
 }
 
+/// Lets the label shrink to its text again: for a rare change of what it says (a lost link
+/// heard again), where one relayout is worth the room given back.
+inline void releaseSteadyHeight(QLabel* label)
+{
+    label->setMinimumHeight(0);
+}
+
 } // namespace parkbot::ui

@@ -41,6 +41,7 @@ private:
     QProgressBar* bandwidth_ = nullptr;
     QString stationDigest_, robotDigest_;
     QString satellitesText_, correctionText_; ///< the fix badge's second line, in parts
+    bool shownLost_ = false; ///< the values shown are a lost robot's last known
 };
 
 } // namespace parkbot::ui::live

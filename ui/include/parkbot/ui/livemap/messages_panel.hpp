@@ -1,8 +1,8 @@
 #pragma once
 // The messages panel: the robot's STATUSTEXT and the station's own events, newest at the
 // bottom, each with a severity icon (its own shape per group) AND its name, filterable by
-// severity and by text. Important messages (<= warning) count towards a badge
-// (unseenImportantChanged, for the dock's title) until the operator has seen them: the row
+// severity and by text. Important messages (<= warning) count as unseen, on the
+// "Mark all seen" button and the dock's title (unseenImportantChanged), until the operator has seen them: the row
 // was on screen in the visible panel for kSeenAfter_ms, or the operator pressed
 // "Mark all seen". Bounded by the model's capacity (10 000 rows by default).
 
@@ -16,6 +16,7 @@
 #include <array>
 #include <map>
 
+class QBoxLayout;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -69,6 +70,10 @@ public:
     /// The full text of the current message (or the newest shown), word-wrapped.
     QLabel* detailLabel() const { return detail_; }
     int unseenImportant() const { return static_cast<int>(unseen_.size()); }
+    /// Wider than this the message detail stands beside the list, not under it: a 768 px
+    /// screen's dock had room for the filters and two rows, and the newest ones were cut off.
+    static constexpr int kSideBySide_px = 900;
+    bool detailBesideList() const;
 
 public slots:
     void addRobotStatusText(int severity, const QString& text);
@@ -82,6 +87,7 @@ signals:
 
 protected:
     void showEvent(QShowEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void onAppended(quint64 serial, int severity);
@@ -94,11 +100,12 @@ private:
     QTreeView* view_ = nullptr;
     QComboBox* severityBox_ = nullptr;
     QLineEdit* textBox_ = nullptr;
-    QLabel* badge_ = nullptr;
     QLabel* detail_ = nullptr;
+    QBoxLayout* body_ = nullptr; ///< the list and the detail, one under or beside the other
     QPushButton* ackButton_ = nullptr;
     QPushButton* newestButton_ = nullptr;
     int newBelow_ = 0; ///< messages appended while the list was scrolled up
+    bool following_ = true; ///< the list scrolls to each new message (the operator is not reading back)
     QTimer* seenTimer_ = nullptr;
     QElapsedTimer clock_;
     std::map<quint64, qint64> unseen_; ///< serial -> ms it has been on screen since, -1 not
