@@ -75,7 +75,13 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(scaleLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
     connect(map_, &map::MapView::cursorMoved, this, &MainWindow::updateCursorLabel);
-    connect(map_, &map::MapView::cursorLeft, cursorLabel_, &QLabel::clear);
+    // Shown while the cursor is over the map: its reserved width (some 330 px, so the figures do
+    // not jump as the cursor moves) left a station message 190 px, cut mid-word, the rest of the time.
+    cursorLabel_->setVisible(false);
+    connect(map_, &map::MapView::cursorLeft, cursorLabel_, [this] {
+        cursorLabel_->clear();
+        cursorLabel_->setVisible(false);
+    });
     connect(map_, &map::MapView::viewChanged, this, [this] {
         scaleLabel_->setText(tr("Scale %1 px/m").arg(decimal(map_->pixelsPerMetre(), map_->pixelsPerMetre() < 10 ? 2 : 0)));
     });
@@ -235,6 +241,7 @@ void MainWindow::updateCursorLabel(const GeoPoint& geo, QPointF scenePos)
 {
     const Point2 enu = map::MapFrame::sceneToLocal(scenePos);
     cursorLabel_->setText(tr("%1   E %2  N %3").arg(units_.latLon(geo), units_.length(enu.x), units_.length(enu.y)));
+    cursorLabel_->setVisible(true);
 }
 
 void MainWindow::showStatus(const QString& text, int timeout_ms)
@@ -247,7 +254,12 @@ void MainWindow::showStatus(const QString& text, int timeout_ms)
         if (w->isVisible() && w->x() > 0)
             room = std::min(room, w->x());
     room -= 12; // the bar's margins
-    statusBar()->showMessage(statusBar()->fontMetrics().elidedText(text, Qt::ElideRight, std::max(room, 40)), timeout_ms);
+    // Under a few words' room (German at 1366 px left 40 px: "Verb…") it says nothing here.
+    if (room < kMinimumStatusRoom_px) {
+        statusBar()->clearMessage();
+        return;
+    }
+    statusBar()->showMessage(statusBar()->fontMetrics().elidedText(text, Qt::ElideRight, room), timeout_ms);
 }
 
 void MainWindow::showAbout()

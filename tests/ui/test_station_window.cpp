@@ -827,8 +827,14 @@ void TestStationWindow::regressionTheNewestMessagesAreOnScreenAtALaptopSize()
 
     // And a station message in the status bar ends in an ellipsis before the permanent figures
     // instead of being cut mid-word under them.
-    s.window()->showStatus(QStringLiteral("Link lost: no frame from the robot for 3 s, and a long tail of words after that"));
+    // The cursor's coordinates stand there only while the cursor is over the map.
     QStatusBar* bar = s.window()->statusBar();
+    auto* cursor = bar->findChild<QLabel*>(QStringLiteral("cursorLabel"));
+    QVERIFY(cursor && !cursor->isVisible());
+    const QString shortText = QStringLiteral("Link lost: no frame from the robot for 3 s");
+    s.window()->showStatus(shortText);
+    QCOMPARE(bar->currentMessage(), shortText); // whole: it had 190 px at 1366 and was cut
+    s.window()->showStatus(shortText + QStringLiteral(", and then").repeated(40));
     const QString shown = bar->currentMessage();
     QVERIFY2(shown.endsWith(QChar(0x2026)), qPrintable(shown));
     int firstFigure = bar->width();
@@ -837,4 +843,7 @@ void TestStationWindow::regressionTheNewestMessagesAreOnScreenAtALaptopSize()
             firstFigure = std::min(firstFigure, w->x());
     QVERIFY2(bar->fontMetrics().horizontalAdvance(shown) < firstFigure,
              qPrintable(QStringLiteral("%1 px of text, the figures start at %2").arg(bar->fontMetrics().horizontalAdvance(shown)).arg(firstFigure)));
+    QWidget* mapViewport = s.window()->mapView()->viewport();
+    QTest::mouseMove(mapViewport, mapViewport->rect().center());
+    QTRY_VERIFY(cursor->isVisible() && cursor->text().contains(QStringLiteral("\u00B0")));
 }

@@ -319,8 +319,11 @@ void MessagesPanel::resizeEvent(QResizeEvent* event)
 {
     QWidget::resizeEvent(event);
     const bool beside = width() >= kSideBySide_px;
-    if (beside != detailBesideList())
+    if (beside != detailBesideList()) {
         body_->setDirection(beside ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+        body_->setStretchFactor(view_, beside ? 2 : 1); // beside: the detail takes a third
+        body_->setStretchFactor(detail_, beside ? 1 : 0);
+    }
     // Beside the list: a third of the width, the list keeps the rest.
     const int detailWidth = beside ? width() / 3 : QWIDGETSIZE_MAX;
     if (detail_->maximumWidth() != detailWidth)

@@ -55,8 +55,11 @@ public:
     /// image with a world file, or an XYZ URL template.
     QString backgroundSpec() const { return backgroundSpec_; }
 
-    /// Shows text in the status bar's message area for timeout_ms (0: until replaced).
+    /// Shows text in the status bar's message area for timeout_ms (0: until replaced), left of
+    /// its permanent figures, elided to fit; nothing under kMinimumStatusRoom_px of room (the
+    /// station's messages are in Messages too).
     void showStatus(const QString& text, int timeout_ms = 5000);
+    static constexpr int kMinimumStatusRoom_px = 120;
 
     /// Restores geometry, dock layout, hidden layers (call once after every panel is added).
     /// Without saved geometry (first start) the window takes the whole screen; returns
