@@ -1233,8 +1233,8 @@ Verworfen: %3 · %4</translation>
         <translation>Steht der Roboter still, sind seine Frames Kopien eines Bildes: eines in so vielen Sekunden behalten, bis er 5 cm fährt oder sich um 5° dreht (kleinster Wert: jedes Frame)</translation>
     </message>
     <message>
-        <source>Standing still: %1; a robot without it saves every frame it is set to</source>
-        <translation>Im Stillstand: %1; ein Roboter ohne diesen Parameter speichert jedes eingestellte Frame</translation>
+        <source>Standing still: %1; older robot software has none and saves every frame it is set to</source>
+        <translation>Im Stillstand: %1; ältere Robotersoftware hat ihn nicht und speichert jedes eingestellte Frame</translation>
     </message>
 </context>
 <context>

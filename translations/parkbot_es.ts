@@ -1233,8 +1233,8 @@ Descartados: %3 · %4</translation>
         <translation>Con el robot parado sus fotogramas son copias de una sola imagen: guardar uno cada tantos segundos hasta que avance 5 cm o gire 5° (mínimo: todos los fotogramas)</translation>
     </message>
     <message>
-        <source>Standing still: %1; a robot without it saves every frame it is set to</source>
-        <translation>Parado: %1; un robot sin este parámetro guarda cada fotograma que se le indica</translation>
+        <source>Standing still: %1; older robot software has none and saves every frame it is set to</source>
+        <translation>Parado: %1; el software antiguo del robot no lo tiene y guarda cada fotograma que se le indica</translation>
     </message>
 </context>
 <context>

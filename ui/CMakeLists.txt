@@ -16,12 +16,14 @@ add_subdirectory(review)
 
 add_library(parkbot_ui STATIC
   main_window.cpp
+  status_message.cpp
   about_dialog.cpp
   units.cpp
   wheel_guard.cpp
   include/parkbot/ui/units.hpp
   include/parkbot/ui/local_number.hpp
   include/parkbot/ui/main_window.hpp
+  include/parkbot/ui/status_message.hpp
   include/parkbot/ui/about_dialog.hpp
   include/parkbot/ui/wheel_guard.hpp
 )

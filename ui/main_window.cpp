@@ -5,6 +5,7 @@
 #include "parkbot/ui/map/layer_list_widget.hpp"
 #include "parkbot/ui/map/map_view.hpp"
 #include "parkbot/ui/models/field_files.hpp"
+#include "parkbot/ui/status_message.hpp"
 #include "parkbot/ui/wheel_guard.hpp"
 #include "parkbot/ui/local_number.hpp"
 
@@ -67,6 +68,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildMenus();
     addPanel(layerList_, tr("Layers"), Qt::LeftDockWidgetArea, QStringLiteral("dockLayers"));
 
+    statusMessage_ = new StatusMessage(statusBar());
     cursorLabel_ = new QLabel(this);
     cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
     cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(QStringLiteral("00.0000000° N, 000.0000000° E   E -0000.00 m  N -0000.00 m")));
@@ -246,21 +248,10 @@ void MainWindow::updateCursorLabel(const GeoPoint& geo, QPointF scenePos)
 
 void MainWindow::showStatus(const QString& text, int timeout_ms)
 {
-    // The message has the room left of the permanent figures (scale, cursor, coverage, signing)
-    // and was cut there mid-word ("Link lost: no frame from the ro"): it ends in an ellipsis
-    // instead; the whole text is in Messages.
-    int room = statusBar()->width();
-    for (const QWidget* w : statusBar()->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
-        if (w->isVisible() && w->x() > 0)
-            room = std::min(room, w->x());
-    room -= 12; // the bar's margins
-    // Under a few words' room (German at 1366 px left 40 px: "Verb…") it says nothing here.
-    if (room < kMinimumStatusRoom_px) {
-        statusBar()->clearMessage();
-        return;
-    }
-    statusBar()->showMessage(statusBar()->fontMetrics().elidedText(text, Qt::ElideRight, room), timeout_ms);
+    statusMessage_->show(text, timeout_ms);
 }
+
+QString MainWindow::statusText() const { return statusMessage_->text(); }
 
 void MainWindow::showAbout()
 {

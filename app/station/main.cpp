@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstring>
 
 namespace {
 // SIGTERM / SIGINT (a service manager, Ctrl-C, `kill`): the handler only sets a flag; the event
@@ -98,12 +99,27 @@ int parseCommandLine(const QCoreApplication& app, CommandLine& out)
     return -1;
 }
 
-/// False when Qt could not open a window: no QT_QPA_PLATFORM and no X or Wayland display
-/// (QApplication would abort with a page on platform plugins).
-bool displayAvailable()
+/// False when Qt could not open a window: no QT_QPA_PLATFORM, no -platform argument and no X
+/// or Wayland display (QApplication would abort with a page on platform plugins).
+bool displayAvailable(int argc, char* argv[])
 {
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "-platform") == 0 || std::strcmp(argv[i], "--platform") == 0)
+            return true;
     return !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") || !qEnvironmentVariableIsEmpty("DISPLAY") ||
            !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+/// Only help and version are answered without the window system (and everything is, when there
+/// is no display): one application object per process, of the type argv asks for, as Qt's
+/// documentation has it; Qt's own GUI options (-style, -session...) are QApplication's to take.
+bool answeredWithoutWindows(int argc, char* argv[])
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char* o : {"-h", "--help", "--help-all", "-v", "--version", "-?"})
+            if (std::strcmp(argv[i], o) == 0)
+                return true;
+    return !displayAvailable(argc, argv);
 }
 
 } // namespace
@@ -111,19 +127,19 @@ bool displayAvailable()
 int main(int argc, char* argv[])
 {
     CommandLine commandLine;
-    {
+    if (answeredWithoutWindows(argc, argv)) {
         QCoreApplication cli(argc, argv);
         setIdentity();
         if (const int code = parseCommandLine(cli, commandLine); code >= 0)
             return code;
-    }
-    if (!displayAvailable()) {
         QTextStream(stderr) << "parkbot-station: no display (DISPLAY is not set): run it on a desktop, under xvfb-run, "
                                "or with QT_QPA_PLATFORM=offscreen; parkbot trial runs a trial without one\n";
         return 1;
     }
     QApplication app(argc, argv);
     setIdentity();
+    if (const int code = parseCommandLine(app, commandLine); code >= 0)
+        return code;
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/parkbot.svg")));
     const parkbot::station::StationOptions& options = commandLine.options;
     QTextStream err(stderr);

@@ -436,8 +436,8 @@ void Station::arrangeDocks()
     problems->raise();
     window_->addDockWidget(Qt::BottomDockWidgetArea, dock("dockMessages"));
     // Widths from the screenshots (scripts/screenshot, 1600 x 1000): the status panel's values
-    // and the planning results fit at 460 px; the field check and camera at 300. A wider screen
-    // gives the camera a fifth of it (at 1920 px the map had white margins beside a 300 px
+    // and the planning results fit at 460 px; the field check and camera at 300 (1366 px). A wider
+    // screen gives the camera a fifth of it, up to 420 px (at 1920 px the map had white margins beside a 300 px
     // camera whose chart and detections needed scrolling). Before the window is first shown
     // its width is not yet the screen's, which it will take.
     const QScreen* screen = window_->screen();

@@ -40,8 +40,9 @@ void CaptureController::setVehicle(link::MavlinkLink* link, vehicle::VehicleSess
     delete params_;
     params_ = nullptr;
     waiting_.clear();
-    const bool wasBusy = inFlight_;
+    const bool wasBusy = inFlight_ && !inFlightRead_; // the automatic read is nobody's request
     inFlight_ = false;
+    inFlightRead_ = false;
     link_ = link;
     vehicle_ = vehicle;
     if (link && vehicle) {
@@ -100,11 +101,15 @@ void CaptureController::next()
     waiting_.erase(waiting_.begin());
     inFlight_ = true; // this client is ours alone, and one request at a time: set() is never refused as busy
     if (r.read) {
+        // Few retries: it is asked of every robot made active, and operator requests wait behind
+        // it (a robot without the parameter never answers: 11 sends were 3.3 s).
+        inFlightRead_ = true;
         params_->read(r.name, [this, r](const vehicle::ParamResult& result) {
             inFlight_ = false;
+            inFlightRead_ = false;
             finishRead(r, result);
             next();
-        });
+        }, kReadRetries);
         return;
     }
     params_->set(r.name, r.value, r.type, [this, r](const vehicle::ParamResult& result) {

@@ -155,6 +155,7 @@ bool ParamClient::fetchAll(Callback done)
     if (refuse(done))
         return false;
     op_ = Op::List;
+    maxRetries_ = options_.maxRetries;
     done_ = std::move(done);
     count_ = -1;
     got_.clear();
@@ -173,6 +174,7 @@ bool ParamClient::set(const std::string& name, float value, std::uint8_t type, C
     if (refuse(done))
         return false;
     op_ = Op::Set;
+    maxRetries_ = options_.maxRetries;
     done_ = std::move(done);
     wanted_ = Parameter{name, value, type};
     retries_ = 0;
@@ -181,11 +183,12 @@ bool ParamClient::set(const std::string& name, float value, std::uint8_t type, C
     return true;
 }
 
-bool ParamClient::read(const std::string& name, Callback done)
+bool ParamClient::read(const std::string& name, Callback done, int maxRetries)
 {
     if (refuse(done))
         return false;
     op_ = Op::Read;
+    maxRetries_ = maxRetries >= 0 ? maxRetries : options_.maxRetries;
     done_ = std::move(done);
     wanted_ = Parameter{name, 0.0f, 0};
     retries_ = 0;
@@ -245,7 +248,7 @@ void ParamClient::tick()
     } else if (activity_.isValid() && activity_.elapsed() < options_.timeout_ms) {
         return;
     }
-    if (retries_ >= options_.maxRetries) {
+    if (retries_ >= maxRetries_) {
         finish(false, QStringLiteral("no answer from system %1 after %2 retries%3")
                           .arg(targetSystem_)
                           .arg(retries_)

@@ -244,10 +244,10 @@ void TestLinkSession::parameters()
     QVERIFY(!client.read("PB_TEST_2", [&](const ParamResult& r) { refusedRead = r; })); // one operation at a time
     QVERIFY(refusedRead && !refusedRead->ok);
     QTRY_VERIFY(!client.busy());
-    QVERIFY(client.read("NO_SUCH", [&](const ParamResult& r) { readUnknown = r; }));
+    QVERIFY(client.read("NO_SUCH", [&](const ParamResult& r) { readUnknown = r; }, 1)); // retries of its own
     QTRY_VERIFY_WITH_TIMEOUT(readUnknown.has_value(), 3000);
     QVERIFY(!readUnknown->ok);
-    QVERIFY2(readUnknown->error.contains(QStringLiteral("reading NO_SUCH")), qPrintable(readUnknown->error));
+    QVERIFY2(readUnknown->error.contains(QStringLiteral("after 1 retries reading NO_SUCH")), qPrintable(readUnknown->error));
 }
 
 QTEST_GUILESS_MAIN(TestLinkSession)

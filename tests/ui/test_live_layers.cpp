@@ -701,6 +701,21 @@ void TestLiveLayers::regressionReadingBackSaysNewMessagesCame()
     QTest::mouseClick(panel.showNewestButton(), Qt::LeftButton);
     QCOMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
     QVERIFY(!panel.showNewestButton()->isVisible());
+
+    // Reading back through a filter: a message it hides is not "new below"; a new filter
+    // follows the newest again.
+    auto* text = panel.findChild<QLineEdit*>(QStringLiteral("textFilter"));
+    QVERIFY(text);
+    text->setText(QStringLiteral("line"));
+    QTRY_VERIFY(panel.view()->verticalScrollBar()->maximum() > 0);
+    panel.view()->verticalScrollBar()->setValue(0);
+    panel.addStationEvent(6, QStringLiteral("hidden by the filter"));
+    QVERIFY(!panel.showNewestButton()->isVisible());
+    panel.addStationEvent(6, QStringLiteral("line 80"));
+    QVERIFY(panel.showNewestButton()->text().startsWith(QStringLiteral("1 new below")));
+    text->setText(QStringLiteral("line 8"));
+    QVERIFY(!panel.showNewestButton()->isVisible());
+    QTRY_COMPARE(panel.view()->verticalScrollBar()->value(), panel.view()->verticalScrollBar()->maximum());
 }
 
 // Seen on the demo after a 10 s outage: "17 new below", the list no longer following the newest

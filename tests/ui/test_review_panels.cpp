@@ -641,8 +641,8 @@ void TestReviewPanels::regressionATimelineMarkerForSeveralEventsCountsThem()
     QCOMPARE(markerImage(alone[0].first), markerImage(alone[1].first));
 
     // A count's badge stands right of its marker: the next marker keeps clear of it (a "10" sat
-    // over the next message marker on the review screen). Here three events 1.2 s apart, then one
-    // 1.2 marker widths after the first: badge and next marker are one cluster.
+    // over the next message marker on the review screen). Here three events a pixel apart, then
+    // one 1.2 marker widths after the first: badge and next marker are one cluster.
     const qint64 perPixel_us = qint64(600'000'000 / (timeline.trackRight() - timeline.trackLeft()));
     const qint64 step_us = qint64(1.2 * TimelineWidget::kMarker_px) * perPixel_us;
     timeline.setEvents({{t0 + 100'000'000, K::Message, QStringLiteral("a")},

@@ -625,6 +625,11 @@ void TestStationWindow::stationHelpListsTheOptions()
     const test::ProcessResult bad = test::runProcess(test::binary(QStringLiteral("parkbot-station")), {QStringLiteral("--speed-up"), QStringLiteral("5")});
     QCOMPARE(bad.exitCode, 2);
     QVERIFY(bad.err.contains("--demo"));
+    // Qt's own GUI options stay QApplication's: "-style Fusion" is not an unknown option.
+    const test::ProcessResult styled = test::runProcess(test::binary(QStringLiteral("parkbot-station")),
+                                                        {QStringLiteral("-style"), QStringLiteral("Fusion"), QStringLiteral("--speed-up"), QStringLiteral("5")});
+    QCOMPARE(styled.exitCode, 2);
+    QVERIFY2(styled.err.contains("--demo") && !styled.err.contains("Unknown"), styled.err.constData());
     // Regression (audit): --review on a mistyped --db made a new, empty database and showed it.
     QTemporaryDir dir;
     const QString missing = dir.filePath(QStringLiteral("typo.db"));
@@ -772,8 +777,10 @@ void TestStationWindow::regressionTheCommandLineIsAnsweredWithoutADisplay()
         env.remove(QStringLiteral("QT_QPA_PLATFORM"));
         p.setProcessEnvironment(env);
         p.start(test::binary(QStringLiteral("parkbot-station")), args);
-        p.waitForFinished(20000);
-        return std::make_tuple(p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError()));
+        const bool finished = p.waitForFinished(20000);
+        if (!finished || p.exitStatus() != QProcess::NormalExit)
+            qWarning() << "parkbot-station" << args << (finished ? "crashed" : "did not finish");
+        return std::make_tuple(finished && p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError()));
     };
     const auto [helpCode, helpOut, helpErr] = run({QStringLiteral("--help")});
     QCOMPARE(helpCode, 0);
@@ -799,6 +806,11 @@ void TestStationWindow::regressionTheCommandLineIsAnsweredWithoutADisplay()
 // Commands dock is 7 px short: the second answer line is cut.)
 void TestStationWindow::regressionTheNewestMessagesAreOnScreenAtALaptopSize()
 {
+    {
+        // A message given before the window is laid out is shown, not dropped for want of room.
+        ui::MainWindow early;
+        QCOMPARE(early.statusBar()->currentMessage(), QStringLiteral("No robot connected"));
+    }
     station::StationOptions o = options();
     o.linkUrl = QStringLiteral("udp://:%1").arg(comms::link::UdpTransport::freeLoopbackPort());
     station::Station s(o);
@@ -843,19 +855,28 @@ void TestStationWindow::regressionTheNewestMessagesAreOnScreenAtALaptopSize()
     QStatusBar* bar = s.window()->statusBar();
     auto* cursor = bar->findChild<QLabel*>(QStringLiteral("cursorLabel"));
     QVERIFY(cursor && !cursor->isVisible());
+    const auto textEnd = [bar] { return bar->fontMetrics().horizontalAdvance(bar->currentMessage()); };
+    const auto firstFigure = [bar] {
+        int x = bar->width();
+        for (const QWidget* w : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+            if (w->isVisible() && w->x() > 0)
+                x = std::min(x, w->x());
+        return x;
+    };
     const QString shortText = QStringLiteral("Link lost: no frame from the robot for 3 s");
     s.window()->showStatus(shortText);
     QCOMPARE(bar->currentMessage(), shortText); // whole: it had 190 px at 1366 and was cut
-    s.window()->showStatus(shortText + QStringLiteral(", and then").repeated(40));
-    const QString shown = bar->currentMessage();
-    QVERIFY2(shown.endsWith(QChar(0x2026)), qPrintable(shown));
-    int firstFigure = bar->width();
-    for (const QWidget* w : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
-        if (w->isVisible() && w->x() > 0)
-            firstFigure = std::min(firstFigure, w->x());
-    QVERIFY2(bar->fontMetrics().horizontalAdvance(shown) < firstFigure,
-             qPrintable(QStringLiteral("%1 px of text, the figures start at %2").arg(bar->fontMetrics().horizontalAdvance(shown)).arg(firstFigure)));
+    const QString longText = shortText + QStringLiteral(", and then").repeated(40);
+    s.window()->showStatus(longText);
+    QVERIFY2(bar->currentMessage().endsWith(QChar(0x2026)), qPrintable(bar->currentMessage()));
+    QVERIFY2(textEnd() < firstFigure(), qPrintable(QStringLiteral("%1 px of text, the figures start at %2").arg(textEnd()).arg(firstFigure())));
+    // The cursor comes onto the map: its coordinates take room, and the message fits again (it was
+    // elided once, and the coordinates then cut it mid-word).
+    const int before = textEnd();
     QWidget* mapViewport = s.window()->mapView()->viewport();
     QTest::mouseMove(mapViewport, mapViewport->rect().center());
     QTRY_VERIFY(cursor->isVisible() && cursor->text().contains(QStringLiteral("\u00B0")));
+    QTRY_VERIFY2(textEnd() < cursor->x(), qPrintable(QStringLiteral("%1 px of text, the cursor's figures at %2").arg(textEnd()).arg(cursor->x())));
+    QVERIFY(textEnd() < before);
+    QCOMPARE(s.window()->statusText(), longText); // kept whole, to show again when there is room
 }

@@ -226,7 +226,8 @@ void CapturePanel::showOutcome(bool ok, const QString& message)
 void CapturePanel::showRobotStillInterval(bool known, double seconds, const QString& why)
 {
     if (!known) {
-        setSteadyText(outcome_, tr("Standing still: %1; a robot without it saves every frame it is set to").arg(why));
+        // No answer: a robot whose software has no CAP_STILL_S, or a lossy link (the box keeps its value).
+        setSteadyText(outcome_, tr("Standing still: %1; older robot software has none and saves every frame it is set to").arg(why));
         return;
     }
     if (still_->hasFocus())

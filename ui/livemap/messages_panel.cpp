@@ -202,7 +202,7 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     layout->addLayout(body_, 1);
 
     // A narrow dock elides long texts in the table: the chosen message (or the newest one)
-    // is always readable in full here.
+    // is here, word-wrapped over the lines its place has, and whole in its tooltip.
     detail_ = new DetailLabel(this);
     detail_->setObjectName(QStringLiteral("messageDetail"));
     detail_->setWordWrap(true);
@@ -238,17 +238,24 @@ MessagesPanel::MessagesPanel(QWidget* parent)
     connect(seenTimer_, &QTimer::timeout, this, &MessagesPanel::checkSeen);
 
     connect(model_, &MessageLogModel::messageAppended, this, &MessagesPanel::onAppended);
-    connect(severityBox_, &QComboBox::currentIndexChanged, this, [this] { proxy_->setMaxSeverity(severityBox_->currentData().toInt()); });
-    connect(textBox_, &QLineEdit::textChanged, proxy_, &MessageFilterProxy::setText);
-    connect(ackButton_, &QPushButton::clicked, this, &MessagesPanel::acknowledgeAll);
-    connect(proxy_, &QAbstractItemModel::modelReset, this, [this] {
-        // A new filter shows its newest rows and follows again.
+    // A new filter (or a cleared list) shows its newest rows and follows again.
+    const auto followAgain = [this] {
         following_ = true;
         newBelow_ = 0;
         newestButton_->setVisible(false);
         QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
         showDetail();
+    };
+    connect(severityBox_, &QComboBox::currentIndexChanged, this, [this, followAgain] {
+        proxy_->setMaxSeverity(severityBox_->currentData().toInt());
+        followAgain();
     });
+    connect(textBox_, &QLineEdit::textChanged, this, [this, followAgain](const QString& text) {
+        proxy_->setText(text);
+        followAgain();
+    });
+    connect(ackButton_, &QPushButton::clicked, this, &MessagesPanel::acknowledgeAll);
+    connect(proxy_, &QAbstractItemModel::modelReset, this, followAgain);
     connect(proxy_, &QAbstractItemModel::layoutChanged, this, [this] { showDetail(); });
     publishBadge();
     showDetail();
@@ -267,9 +274,11 @@ void MessagesPanel::addStationEvent(int severity, const QString& text)
 void MessagesPanel::onAppended(quint64 serial, int severity)
 {
     // Follow the newest message while the operator is at the bottom (not reading back).
+    const int row = model_->rowOfSerial(serial);
+    const bool shown = row >= 0 && proxy_->mapFromSource(model_->index(row, 0)).isValid();
     if (following_) {
         QTimer::singleShot(0, view_, &QTreeView::scrollToBottom);
-    } else {
+    } else if (shown) { // one the filter hides is not "new below"
         ++newBelow_;
         newestButton_->setText(tr("%n new below", nullptr, newBelow_));
         newestButton_->setVisible(true);
@@ -298,6 +307,7 @@ void MessagesPanel::showDetail()
     detail_->setText(tr("%1 %2 (%3): %4")
                          .arg(m.stationTime.toLocalTime().toString(QStringLiteral("HH:mm:ss")), severityName(m.severity),
                               m.fromRobot ? tr("robot") : tr("station"), m.text));
+    detail_->setToolTip(detail_->text());
 }
 
 void MessagesPanel::acknowledgeAll()

@@ -35,7 +35,7 @@ inline int neededHeightForWidth(const QLayout* layout, int width)
         ++parts;
     }
     if (vertical)
-        needed += std::max(0, parts - 1) * box->spacing();
+        needed += std::max(0, parts - 1) * std::max(0, box->spacing()); // -1: the style's, per control
     return needed + margins.top() + margins.bottom();
 }
 

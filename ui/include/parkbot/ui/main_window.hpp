@@ -18,6 +18,8 @@ class QToolBar;
 
 namespace parkbot::ui {
 
+class StatusMessage;
+
 namespace map {
 class MapView;
 class LayerListWidget;
@@ -55,11 +57,11 @@ public:
     /// image with a world file, or an XYZ URL template.
     QString backgroundSpec() const { return backgroundSpec_; }
 
-    /// Shows text in the status bar's message area for timeout_ms (0: until replaced), left of
-    /// its permanent figures, elided to fit; nothing under kMinimumStatusRoom_px of room (the
-    /// station's messages are in Messages too).
+    /// Shows text in the status bar's message area for timeout_ms (0: until replaced), fitted
+    /// to the room its permanent figures leave (StatusMessage).
     void showStatus(const QString& text, int timeout_ms = 5000);
-    static constexpr int kMinimumStatusRoom_px = 120;
+    /// The status message as given, before fitting.
+    QString statusText() const;
 
     /// Restores geometry, dock layout, hidden layers (call once after every panel is added).
     /// Without saved geometry (first start) the window takes the whole screen; returns
@@ -108,6 +110,7 @@ private:
     QMenu* panelsMenu_ = nullptr;
     QToolBar* toolBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
+    StatusMessage* statusMessage_ = nullptr;
     QLabel* scaleLabel_ = nullptr;
     QStringList recent_;
     QString backgroundSpec_;

@@ -91,6 +91,8 @@ private:
     std::vector<Request> waiting_; ///< in order, one per parameter
     std::optional<double> still_s_; ///< the last setStillInterval
     bool inFlight_ = false;
+    bool inFlightRead_ = false; ///< the request in flight is the automatic CAP_STILL_S read
+    static constexpr int kReadRetries = 2;
     CaptureStatus status_;
     QTimer stale_;
 };

@@ -99,8 +99,8 @@ public:
     bool fetchAll(Callback done);
     bool set(const std::string& name, float value, std::uint8_t type, Callback done);
     /// One parameter by name (PARAM_REQUEST_READ); a name the robot does not have gets no answer,
-    /// so it fails after the retries.
-    bool read(const std::string& name, Callback done);
+    /// so it fails after the retries (maxRetries; -1: the options').
+    bool read(const std::string& name, Callback done, int maxRetries = -1);
     bool busy() const { return op_ != Op::None; }
 
 private:
@@ -117,6 +117,7 @@ private:
     Op op_ = Op::None;
     Callback done_;
     int retries_ = 0;
+    int maxRetries_ = 0; ///< this operation's
     QElapsedTimer activity_;
     // List
     int count_ = -1;

@@ -29,8 +29,9 @@ class TimelineWidget : public QWidget {
 public:
     static constexpr int kLane_px = 22;
     static constexpr int kMarker_px = 18;
-    /// How far a count badge ("10") reaches right of its marker's edge (10 px bold digits).
-    static constexpr int kBadgeReach_px = 14;
+    /// How far a count badge reaches right of its marker's edge: "99+" in 10 px bold is about
+    /// 22 px wide, from 5 px inside the marker.
+    static constexpr int kBadgeReach_px = 18;
     static constexpr int kSnap_px = 7;
     static constexpr int kAxis_px = 30;
 
