@@ -35,6 +35,9 @@ add_dependencies(test_boundary_drive parkbot-onboard)
 parkbot_add_qt_test(NAME test_station_window SOURCES test_station_window.cpp
                     LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 300)
 add_dependencies(test_station_window parkbot parkbot-station parkbot-onboard)
+parkbot_add_qt_test(NAME test_station_screen SOURCES test_station_screen.cpp
+                    LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 120)
+add_dependencies(test_station_screen parkbot-station)
 parkbot_add_qt_test(NAME test_station_upload SOURCES test_station_upload.cpp
                     LIBS parkbot_station parkbot_testsupport Qt6::Widgets LABEL integration TIMEOUT 180)
 add_dependencies(test_station_upload parkbot-onboard)
