@@ -4,6 +4,7 @@ parkbot_add_qt_test(NAME test_station_map SOURCES test_station_map.cpp
 parkbot_add_qt_test(NAME test_live_layers SOURCES test_live_layers.cpp LIBS parkbot_ui_livemap parkbot_testsupport Qt6::Charts)
 parkbot_add_qt_test(NAME test_live_map_paint SOURCES test_live_map_paint.cpp LIBS parkbot_ui_livemap parkbot_testsupport)
 parkbot_add_qt_test(NAME test_camera_panel SOURCES test_camera_panel.cpp LIBS parkbot_ui_livemap Qt6::Charts)
+parkbot_add_qt_test(NAME test_messages_panel SOURCES test_messages_panel.cpp LIBS parkbot_ui_livemap)
 parkbot_add_qt_test(NAME test_field_models SOURCES test_field_models.cpp LIBS parkbot_ui_models parkbot_testsupport)
 find_package(SQLite3 REQUIRED) # test_station_backgrounds writes its MBTiles fixture with the C API
 parkbot_add_qt_test(NAME test_station_backgrounds SOURCES test_station_backgrounds.cpp test_station_backgrounds_xyz.cpp background_checks.cpp tile_http_server.cpp mbtiles_fixture.cpp LIBS parkbot_ui_map parkbot_sim parkbot_testsupport Qt6::Widgets SQLite::SQLite3 ${GeographicLib_LIBRARIES} opencv_core)
