@@ -218,9 +218,9 @@ MessagesPanel::MessagesPanel(QWidget* parent)
         newBelow_ = 0;
         newestButton_->setVisible(false);
     });
-    // Following is the operator's choice, made by scrolling: rows appended move the bottom away
-    // without it (a burst of three, as a robot heard again sends, left the list behind).
-    // The list lays its rows out later than they are appended: the bottom moves when the range does.
+    // Following is the operator's choice, made by scrolling. The bottom also moves without it:
+    // the list lays appended rows out later, and a list made shorter shows fewer rows (the
+    // unseen badge's row left it behind, "17 new below"). Following keeps up with the range.
     connect(view_->verticalScrollBar(), &QScrollBar::rangeChanged, this, [this](int, int maximum) {
         if (following_)
             view_->verticalScrollBar()->setValue(maximum);
