@@ -48,10 +48,8 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
-#include <QStatusBar>
 #include <QTabBar>
 #include <QLabel>
-#include <QLayout>
 #include <QProgressBar>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
@@ -59,14 +57,10 @@
 #include <QMessageBox>
 #include <QComboBox>
 #include <QWheelEvent>
-#include <QProcess>
 #include <QPushButton>
-#include <QScrollBar>
-#include <QScrollArea>
 #include <QScreen>
 #include <QTest>
 #include <QTranslator>
-#include <QTreeView>
 
 using namespace parkbot;
 
