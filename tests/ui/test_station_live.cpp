@@ -535,8 +535,23 @@ void TestStationLive::supervisesTheRealRobot()
     QVERIFY(status->valueText(QStringLiteral("bandwidth")).contains(QStringLiteral("of 5.0 KB/s")));
 
     // Pause (a plain click) and resume (held); not while a pickup is under way (the robot refuses).
-    QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Running), 30000);
-    QTest::mouseClick(commands->button(QStringLiteral("pause")), Qt::LeftButton);
+    // A pickup can begin between seeing the robot run and the click reaching it (seen once in a
+    // full run: "refused by the robot: picking"): then the operator clicks again once it runs.
+    QSignalSpy answers(&station.run(), &RunController::commandChanged);
+    const auto pauseAnswered = [&answers] {
+        for (const QList<QVariant>& a : answers)
+            if (a.at(0).toString() == QLatin1String("pause") && a.at(1).toInt() != int(RunController::CommandState::Pending))
+                return true;
+        return false;
+    };
+    for (int attempt = 0; attempt < 5; ++attempt) {
+        QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Running), 30000);
+        answers.clear();
+        QTest::mouseClick(commands->button(QStringLiteral("pause")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(pauseAnswered(), 5000);
+        if (!commands->outcomeText(QStringLiteral("pause")).contains(QStringLiteral("refused by the robot: picking")))
+            break;
+    }
     QTRY_VERIFY2_WITH_TIMEOUT(readiness->stateText().contains(QStringLiteral("PAUSED")),
                               qPrintable(commands->outcomeText(QStringLiteral("pause"))), 5000);
     QTRY_VERIFY_WITH_TIMEOUT(truth.state == int(MS::Paused) && truth.speed == 0.0, 3000);

@@ -283,9 +283,19 @@ void TestStationLiveRun::rakeBrushGnssAndTheTrialsCommands()
                                  desk.robotSaidSomething(QStringLiteral("rake refused: picking (pause first)")),
                              3000);
 
-    // Paused: the rake works; the mission cannot resume while the rake is down.
-    QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 30000); // not during a pickup
-    run.pause();
+    // Paused: the rake works; the mission cannot resume while the rake is down. Not paused during
+    // a pickup: one can begin between seeing the robot run and the pause reaching it, and then the
+    // pause is sent again once it runs.
+    for (int attempt = 0; attempt < 5; ++attempt) {
+        QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Running), 30000);
+        const int pausesBefore = desk.commands.byKey.value(QStringLiteral("pause")).size();
+        run.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(desk.commands.byKey.value(QStringLiteral("pause")).size() > pausesBefore &&
+                                     !desk.commands.lastIs(QStringLiteral("pause"), RunController::CommandState::Pending),
+                                 5000);
+        if (!desk.commands.last(QStringLiteral("pause"))->detail.contains(QStringLiteral("picking")))
+            break;
+    }
     QTRY_VERIFY_WITH_TIMEOUT(desk.missionState == int(MS::Paused) && desk.truthSpeed == 0.0, 3000);
     run.rakeCycle();
     QTRY_VERIFY_WITH_TIMEOUT(desk.commands.sawDetail(QStringLiteral("rake"), QStringLiteral("in progress")) &&
