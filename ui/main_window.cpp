@@ -9,8 +9,6 @@
 #include "parkbot/ui/wheel_guard.hpp"
 #include "parkbot/ui/local_number.hpp"
 
-#include <algorithm>
-
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
